@@ -1,0 +1,5 @@
+import sys
+
+from taems.cli import main
+
+sys.exit(main())

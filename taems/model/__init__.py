@@ -1,0 +1,48 @@
+"""The TAEMS model: typed task structures and the distributions they carry."""
+
+from taems.model.distribution import DEFAULT_MAX_POINTS, Distribution
+from taems.model.structure import (
+    NLE,
+    NLE_KINDS,
+    QAF_ALIASES,
+    QAFS,
+    Agent,
+    Attribute,
+    Commitment,
+    Criteria,
+    Form,
+    Method,
+    Node,
+    Outcome,
+    Resource,
+    Symbol,
+    Task,
+    TaskStructure,
+    UnknownForm,
+    Value,
+    evolve,
+)
+
+__all__ = [
+    "DEFAULT_MAX_POINTS",
+    "Distribution",
+    "NLE",
+    "NLE_KINDS",
+    "QAF_ALIASES",
+    "QAFS",
+    "Agent",
+    "Attribute",
+    "Commitment",
+    "Criteria",
+    "Form",
+    "Method",
+    "Node",
+    "Outcome",
+    "Resource",
+    "Symbol",
+    "Task",
+    "TaskStructure",
+    "UnknownForm",
+    "Value",
+    "evolve",
+]
