@@ -1,7 +1,9 @@
-"""The json-style entry points; the grammar package does the work."""
+"""The json-style entry points. The work is done by ``taems.grammar.reader`` (text
+to model), ``taems.writer`` (model to canonical text) and ``taems.model.validate``."""
 
 from __future__ import annotations
 
+import os
 from typing import IO
 
 from taems.model import TaskStructure
@@ -10,18 +12,32 @@ __all__ = ["loads", "load", "dumps", "dump", "validate"]
 
 
 def loads(text: str, *, filename: str | None = None, lenient: bool = False) -> TaskStructure:
-    """Parse TAEMS text into a validated :class:`TaskStructure`."""
-    raise NotImplementedError("taems.grammar is being written")
+    """Parse TAEMS text into a validated :class:`TaskStructure`.
+
+    Raises
+    ------
+    TaemsSyntaxError
+        The text is not well-formed.
+    ValidationError
+        It parsed but is not a valid structure (every problem is in ``diagnostics``).
+    """
+    from taems.grammar.reader import loads as _loads
+
+    return _loads(text, filename=filename, lenient=lenient)
 
 
-def load(path_or_file: "str | IO[str]", *, lenient: bool = False) -> TaskStructure:
-    """Read a TAEMS file (a path or an open text file)."""
-    raise NotImplementedError
+def load(path_or_file: "str | os.PathLike[str] | IO[str]", *, lenient: bool = False) -> TaskStructure:
+    """Read a TAEMS file, given a path or an open text file."""
+    from taems.grammar.reader import load as _load
+
+    return _load(path_or_file, lenient=lenient)
 
 
 def dumps(structure: TaskStructure) -> str:
-    """The canonical text of ``structure``."""
-    raise NotImplementedError
+    """The canonical text of ``structure``; ``loads(dumps(s)) == s``."""
+    from taems.writer import dumps as _dumps
+
+    return _dumps(structure)
 
 
 def dump(structure: TaskStructure, file: IO[str]) -> None:
@@ -30,5 +46,8 @@ def dump(structure: TaskStructure, file: IO[str]) -> None:
 
 
 def validate(structure: TaskStructure) -> TaskStructure:
-    """Check ``structure``; raise a :class:`~taems.ValidationError` listing every problem."""
-    raise NotImplementedError
+    """Check ``structure`` and return it; raise a :class:`~taems.ValidationError`
+    whose ``diagnostics`` list every problem found."""
+    from taems.model.validate import validate as _validate
+
+    return _validate(structure)
