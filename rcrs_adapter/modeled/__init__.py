@@ -1,0 +1,34 @@
+"""The modeled team: Police Force agents driven by the TAEMS DTC scheduler, and
+Ambulance Teams and Fire Brigades speaking the paper's voice-only protocol
+(Bedi, Zhang & Chabot 2026, section 5).
+
+``factory`` is the :class:`~rcrs_adapter.sim.api.AgentFactory` that
+``rcrs run --agents modeled`` resolves (``rcrs_adapter.modeled:factory``).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # pragma: no cover
+    from rcrs_adapter.sim.api import Agent, EntityId, StaticMap
+
+__all__ = ["factory"]
+
+
+def factory(agent_id: "EntityId", kind: str, static_map: "StaticMap", seed: int) -> "Agent":
+    """Build the modeled agent for ``agent_id``: a TAEMS-scheduled PF, or an AT or FB
+    following the voice protocol."""
+    if kind == "police":
+        from rcrs_adapter.modeled.pf import PoliceForce
+
+        return PoliceForce(agent_id, static_map, seed)
+    if kind == "ambulance":
+        from rcrs_adapter.modeled.at import AmbulanceTeam
+
+        return AmbulanceTeam(agent_id, static_map, seed)
+    if kind == "fire":
+        from rcrs_adapter.modeled.fb import FireBrigade
+
+        return FireBrigade(agent_id, static_map, seed)
+    raise ValueError(f"the modeled team has no agent of kind {kind!r}")

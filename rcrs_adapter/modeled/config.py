@@ -1,0 +1,156 @@
+"""Every choice the paper leaves open, as a config key with a documented default.
+
+The keys live in the scenario's config namespace under ``modeled.`` so they can be
+set like any simulator key (``rcrs run --set modeled.pf.near_distance_mm=15000``, a
+sweep's ``overrides``, or a ``.cfg`` file in a scenario's ``config/``). Agents read
+them from the configuration the simulator hands them (:attr:`StaticMap.config`);
+keys that are absent take the defaults below. :data:`KEYS` documents each one;
+``docs/adapter.md`` has the same table with the reasons.
+
+Examples
+--------
+>>> cfg = ModeledConfig.from_mapping({"modeled.pf.near_distance_mm": "15000"})
+>>> cfg.near_distance_mm, cfg.baseline_quality
+(15000.0, 10.0)
+>>> ModeledConfig.from_mapping({"modeled.pf.weights": "1,0,0"}).weights
+(1.0, 0.0, 0.0)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, fields
+
+__all__ = ["ModeledConfig", "KEYS", "PREFIX", "default_config_values"]
+
+PREFIX = "modeled."
+
+
+@dataclass(frozen=True)
+class ModeledConfig:
+    """The modeled team's settings. Field docs give the config key and the reason."""
+
+    # --- the Police Force's TAEMS template (paper section 5.1) ----------------------
+    #: ``modeled.pf.baseline_quality``: the quality every candidate blockade starts
+    #: with. The paper gives no number; only ratios matter to goodness.
+    baseline_quality: float = 10.0
+    #: ``modeled.pf.civilian_factor``: x3 near trapped civilians (paper).
+    civilian_factor: float = 3.0
+    #: ``modeled.pf.agent_factor``: x2 near trapped rescue agents (paper).
+    agent_factor: float = 2.0
+    #: ``modeled.pf.both_factor``: near both (SPEC 7: x6, i.e. the product).
+    both_factor: float = 6.0
+    #: ``modeled.pf.near_distance_mm``: "near" (SPEC 7: 10 m), measured from the
+    #: blockade's outline to the trapped human's building outline (civilians) or
+    #: position (agents).
+    near_distance_mm: float = 10000.0
+    #: ``modeled.pf.weights``: DTC goodness weights quality, duration, cost (paper).
+    weights: tuple[float, float, float] = (0.6, 0.3, 0.1)
+    #: ``modeled.pf.alternatives``: size of the rated set S (paper: 10).
+    alternatives: int = 10
+    #: ``modeled.pf.trapped_agent_kinds``: whose announced blockades mark a trapped
+    #: rescue agent: the speaker reports its own path blocked (paper 5.3).
+    trapped_agent_kinds: tuple[str, ...] = ("ambulance", "fire")
+    #: ``modeled.pf.low_level_clear``: how the PF clears what blocks its way to the
+    #: target: ``area`` (AKClearArea toward the next waypoint: opens a 4 m lane,
+    #: what RCRS teams do) or ``full`` (AKClear the obstacle away).
+    low_level_clear: str = "area"
+    #: ``modeled.pf.idle``: what a PF with no candidate does: ``explore`` (walk to
+    #: the nearest road it has not seen, discovering blockades) or ``rest``.
+    idle: str = "explore"
+
+    # --- every modeled agent ---------------------------------------------------------
+    #: ``modeled.stuck_cycles``: a moving agent whose position has not changed for
+    #: this many cycles considers its path blocked.
+    stuck_cycles: int = 2
+    #: ``modeled.voice.repeat_cycles``: an unresolved announcement is spoken again
+    #: after this many cycles (voice is lossy and only reaches 30 m).
+    repeat_cycles: int = 10
+    #: ``modeled.at.wait_for_buried``: an AT with nothing to carry waits beside the
+    #: nearest known buried civilian (as the ADF sample AT does) instead of searching.
+    wait_for_buried: bool = True
+
+    @classmethod
+    def from_mapping(cls, config: Mapping[str, str]) -> "ModeledConfig":
+        """Read the ``modeled.*`` keys of ``config`` (strings, as in ``.cfg`` files)."""
+        values: dict[str, object] = {}
+        for f in fields(cls):
+            key = PREFIX + _KEY_OF_FIELD[f.name]
+            if key not in config:
+                continue
+            raw = str(config[key]).strip()
+            default = getattr(cls, f.name)
+            try:
+                values[f.name] = _parse(raw, default)
+            except ValueError as err:
+                raise ValueError(f"config key {key}: {err}") from None
+        cfg = cls(**values)  # type: ignore[arg-type]
+        cfg.validate()
+        return cfg
+
+    def validate(self) -> None:
+        if self.low_level_clear not in ("area", "full"):
+            raise ValueError(f"modeled.pf.low_level_clear must be area or full, not {self.low_level_clear!r}")
+        if self.idle not in ("explore", "rest"):
+            raise ValueError(f"modeled.pf.idle must be explore or rest, not {self.idle!r}")
+        if len(self.weights) != 3:
+            raise ValueError("modeled.pf.weights needs three numbers: quality,duration,cost")
+        if self.alternatives < 1:
+            raise ValueError("modeled.pf.alternatives must be at least 1")
+
+
+_KEY_OF_FIELD = {
+    "baseline_quality": "pf.baseline_quality",
+    "civilian_factor": "pf.civilian_factor",
+    "agent_factor": "pf.agent_factor",
+    "both_factor": "pf.both_factor",
+    "near_distance_mm": "pf.near_distance_mm",
+    "weights": "pf.weights",
+    "alternatives": "pf.alternatives",
+    "trapped_agent_kinds": "pf.trapped_agent_kinds",
+    "low_level_clear": "pf.low_level_clear",
+    "idle": "pf.idle",
+    "stuck_cycles": "stuck_cycles",
+    "repeat_cycles": "voice.repeat_cycles",
+    "wait_for_buried": "at.wait_for_buried",
+}
+
+#: Every key with its default, as text (what a ``.cfg`` file would say).
+KEYS: dict[str, str] = {}
+
+
+def _format(value: object) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, tuple):
+        return ",".join(_format(v) for v in value)
+    return str(value)
+
+
+def _parse(raw: str, default: object) -> object:
+    if isinstance(default, bool):
+        low = raw.lower()
+        if low in ("true", "yes", "1"):
+            return True
+        if low in ("false", "no", "0"):
+            return False
+        raise ValueError(f"expected true or false, got {raw!r}")
+    if isinstance(default, int):
+        return int(raw)
+    if isinstance(default, float):
+        return float(raw)
+    if isinstance(default, tuple):
+        parts = [p.strip() for p in raw.split(",") if p.strip()]
+        if default and isinstance(default[0], float):
+            return tuple(float(p) for p in parts)
+        return tuple(parts)
+    return raw
+
+
+for _f in fields(ModeledConfig):
+    KEYS[PREFIX + _KEY_OF_FIELD[_f.name]] = _format(getattr(ModeledConfig, _f.name))
+
+
+def default_config_values() -> dict[str, str]:
+    """``KEYS`` as a fresh dict: what to register with the simulator's config."""
+    return dict(KEYS)
