@@ -1,0 +1,410 @@
+r"""Graphviz DOT source for a task structure, optionally with a schedule on it.
+
+:func:`to_dot` needs no Graphviz binary. Its output is deterministic: the same
+structure gives the same bytes (nodes in definition order, attributes sorted,
+6-digit colours), so it is what the golden tests compare.
+
+What the picture shows:
+
+- tasks as boxes labelled with their QAF (and window, when they have one);
+- methods as rounded boxes with expected quality, duration and cost and the agent,
+  filled with the agent's colour;
+- resources as cylinders;
+- subtask links as grey lines, NLEs as coloured labelled arrows, one colour and line
+  style per kind (:data:`taems.viz.style.NLE_STYLES`);
+- a legend (one node, class ``taems-legend``) naming the agents' colours and the
+  relation kinds that occur;
+- with ``schedule=``: chosen methods in bold with their order and start/finish
+  times, the tasks and links above them in bold, everything else greyed.
+
+Every TAEMS node and relation carries a ``class`` (``taems-task``, ``taems-method``,
+``taems-resource``; ``taems-subtask``, ``taems-nle taems-<kind>``) that Graphviz
+copies into SVG, so tools can tell them from the legend.
+
+Examples
+--------
+>>> from taems.model import Method, Outcome, Task, TaskStructure
+>>> s = TaskStructure(forms=(
+...     Task("T", qaf="q_max", subtasks=("m1",)),
+...     Method("m1", agent="A", supertasks=("T",),
+...            outcomes=(Outcome.certain(quality=10, duration=3, cost=1),)),
+... ))
+>>> dot = to_dot(s, legend=False)
+>>> dot == to_dot(s, legend=False)
+True
+>>> print("\n".join(line for line in dot.splitlines() if "m1" in line))
+  "m1" [class="taems-method", fillcolor="#a6cee3", id="method-m1", label=<<b>m1</b><br/><font point-size="10">Q 10  D 3  C 1</font><br/><font point-size="10">agent A</font>>, shape="box", style="rounded,filled", tooltip="quality 10 (100%)\nduration 3 (100%)\ncost 1 (100%)"];
+  "T" -> "m1" [arrowhead="none", class="taems-subtask", id="subtask-T-m1"];
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from typing import TYPE_CHECKING
+
+from taems.model import NLE, Method, Resource, Task, TaskStructure
+from taems.viz.style import (
+    NLE_STYLES,
+    NO_AGENT_COLOUR,
+    agent_colours,
+    fmt_number,
+    fmt_window,
+)
+
+if TYPE_CHECKING:  # pragma: no cover
+    from taems.dtc.types import Schedule
+
+__all__ = ["to_dot", "quote", "LEGEND_CLASS", "ANNOTATION_CLASS"]
+
+#: The ``class`` of nodes and edges that are not part of the TAEMS structure.
+LEGEND_CLASS = "taems-legend"
+ANNOTATION_CLASS = "taems-annotation"
+
+#: Above this many methods the tree is laid out left to right: a wide fan of leaves
+#: reads better as a column than as a strip thousands of points wide.
+_AUTO_LR_METHODS = 12
+
+_FONT = "Helvetica"
+_TEXT = "#202020"
+_GREY_FILL = "#f2f2f2"
+_GREY_LINE = "#a0a0a0"
+_GREY_TEXT = "#808080"
+_TREE_LINE = "#606060"
+_TASK_FILL = "#ffffff"
+_RESOURCE_FILL = "#fff2cc"
+
+
+def quote(text: str) -> str:
+    """A DOT double-quoted string."""
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+
+
+def _html(text: str) -> str:
+    return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace('"', "&quot;")
+
+
+def _attrs(attrs: Mapping[str, str]) -> str:
+    """``[k="v", ...]`` with sorted keys; values starting with ``<`` are HTML labels."""
+    parts = []
+    for k in sorted(attrs):
+        v = attrs[k]
+        parts.append(f"{k}={v}" if v.startswith("<") and v.endswith(">") else f"{k}={quote(v)}")
+    return "[" + ", ".join(parts) + "]"
+
+
+def _label(lines: Iterable[str]) -> str:
+    """An HTML-like label from already-escaped lines: the first bold, the rest small."""
+    lines = list(lines)
+    head, rest = lines[0], lines[1:]
+    body = f"<b>{head}</b>" + "".join(f'<br/><font point-size="10">{x}</font>' for x in rest)
+    return f"<{body}>"
+
+
+def _qdc(m: Method) -> str:
+    q, d, c = m.expected_quality(), m.expected_duration(), m.expected_cost()
+    return f"Q {fmt_number(q)}  D {fmt_number(d)}  C {fmt_number(c)}"
+
+
+def _dist_text(name: str, m: Method) -> str:
+    d = getattr(m, name)()
+    return f"{name} " + ", ".join(f"{fmt_number(v)} ({fmt_number(100 * p)}%)" for v, p in d.pairs())
+
+
+def _relevant(structure: TaskStructure, agent: str) -> set[str]:
+    """Labels kept when drawing one agent's part: its methods, the other ends of
+    their relations, and every ancestor of those."""
+    keep = {m.label for m in structure.methods.values() if m.agent == agent}
+    for n in structure.nles:
+        if n.source in keep or n.target in keep:
+            keep.update((n.source, n.target))
+    stack = list(keep)
+    while stack:
+        for p in structure.parents(stack.pop()):
+            if p not in keep:
+                keep.add(p)
+                stack.append(p)
+    return keep
+
+
+def to_dot(
+    structure: TaskStructure,
+    *,
+    schedule: "Schedule | None" = None,
+    agent: str | None = None,
+    legend: bool = True,
+    rankdir: str | None = None,
+    agent_colors: Mapping[str, str] | None = None,
+    title: str | None = None,
+) -> str:
+    """The Graphviz DOT source of ``structure``.
+
+    Parameters
+    ----------
+    structure : TaskStructure
+        What to draw.
+    schedule : Schedule, optional
+        A schedule of ``structure`` (from :func:`taems.dtc.schedule` or your own
+        scheduler) to highlight: chosen methods show their order and times.
+    agent : str, optional
+        Draw only this agent's methods, what they relate to and the tasks above them.
+    legend : bool
+        Add the legend node (agents' colours, relation kinds).
+    rankdir : {"TB", "LR", None}
+        Layout direction; None picks left to right above 12 methods.
+    agent_colors : mapping, optional
+        ``#rrggbb`` fills by agent label, overriding the palette.
+    title : str, optional
+        A caption above the picture (a schedule adds its Q/D/C/goodness line).
+
+    Returns
+    -------
+    str
+        DOT source, identical for identical arguments.
+
+    Raises
+    ------
+    ValueError
+        A colour that is not ``#rrggbb``, an unknown ``rankdir``, or a schedule naming
+        a method the structure does not have.
+    """
+    if rankdir not in (None, "TB", "LR", "BT", "RL"):
+        raise ValueError(f"rankdir must be TB, LR, BT or RL, got {rankdir!r}")
+    keep = _relevant(structure, agent) if agent is not None else None
+
+    def shown(label: str) -> bool:
+        return keep is None or label in keep
+
+    colours = agent_colours(structure.agents, agent_colors)
+    tasks = [f for f in structure.forms if isinstance(f, Task) and shown(f.label)]
+    methods = [f for f in structure.forms if isinstance(f, Method) and shown(f.label)]
+    labels = {n.label for n in tasks} | {n.label for n in methods}
+    nles = [n for n in structure.nles if n.source in labels or n.target in labels]
+    resource_names = {n.source for n in nles} | {n.target for n in nles}
+    resources = [
+        f for f in structure.forms
+        if isinstance(f, Resource) and (keep is None or f.label in resource_names)
+    ]
+    labels |= {r.label for r in resources}
+
+    # -- the schedule's view: order, times, and the tasks on the chosen paths --------
+    order: dict[str, int] = {}
+    times: dict[str, tuple[float, float]] = {}
+    chosen_tasks: set[str] = set()
+    if schedule is not None:
+        for i, (m, s, f) in enumerate(zip(schedule.methods, schedule.start, schedule.finish)):
+            if m not in structure.methods:
+                raise ValueError(f"the schedule runs {m!r}, which is not a method of the structure")
+            order[m] = i + 1
+            times[m] = (s, f)
+        stack = list(order)
+        while stack:
+            for p in structure.parents(stack.pop()):
+                if p not in chosen_tasks:
+                    chosen_tasks.add(p)
+                    stack.append(p)
+    dropped = set(getattr(schedule, "dropped", ()) or ())
+
+    direction = rankdir or ("LR" if len(methods) > _AUTO_LR_METHODS else "TB")
+    graph = {
+        "bgcolor": "#ffffff",
+        "fontname": _FONT,
+        "newrank": "true",
+        "nodesep": "0.25" if direction == "LR" else "0.3",
+        "rankdir": direction,
+        "ranksep": "0.5" if direction == "LR" else "0.45",
+    }
+    caption = [title] if title else []
+    if schedule is not None:
+        caption.append(
+            f"schedule: E[Q] {fmt_number(schedule.expected_quality)}, "
+            f"E[D] {fmt_number(schedule.expected_duration)}, "
+            f"E[C] {fmt_number(schedule.expected_cost)}, "
+            f"goodness {fmt_number(schedule.goodness)}"
+        )
+    if caption:
+        graph.update(label=_label_html_caption(caption), labelloc="t", fontsize="16")
+
+    out = ['digraph "taems" {']
+    out.append(f"  graph {_attrs(graph)};")
+    out.append(
+        "  node "
+        + _attrs({"color": "#404040", "fontcolor": _TEXT, "fontname": _FONT, "fontsize": "12",
+                  "margin": "0.12,0.06", "penwidth": "1.2"})
+        + ";"
+    )
+    out.append(
+        "  edge "
+        + _attrs({"arrowsize": "0.7", "color": _TREE_LINE, "fontname": _FONT, "fontsize": "10"})
+        + ";"
+    )
+
+    for t in tasks:
+        lines = [_html(t.label), _html(t.qaf)]
+        window = fmt_window(t.earliest_start_time, t.deadline)
+        if window:
+            lines.append(_html(window))
+        if t.agent:
+            lines.append(_html(f"agent {t.agent}"))
+        attrs = {
+            "class": "taems-task",
+            "fillcolor": _TASK_FILL,
+            "id": f"task-{t.label}",
+            "label": _label(lines),
+            "shape": "box",
+            "style": "filled",
+        }
+        if t.agent:
+            attrs.update(color=_darker(colours.get(t.agent, NO_AGENT_COLOUR)), penwidth="2")
+        if schedule is not None:
+            if t.label in chosen_tasks:
+                attrs.update(penwidth="2.5", color="#000000")
+            else:
+                attrs.update(color=_GREY_LINE, fontcolor=_GREY_TEXT)
+        out.append(f"  {quote(t.label)} {_attrs(attrs)};")
+
+    for m in methods:
+        fill = colours.get(m.agent, NO_AGENT_COLOUR) if m.agent else NO_AGENT_COLOUR
+        head = _html(m.label)
+        lines = [head, _html(_qdc(m))]
+        window = fmt_window(m.earliest_start_time, m.deadline)
+        if window:
+            lines.append(_html(window))
+        lines.append(_html(f"agent {m.agent}" if m.agent else "no agent"))
+        attrs = {
+            "class": "taems-method",
+            "fillcolor": fill,
+            "id": f"method-{m.label}",
+            "shape": "box",
+            "style": "rounded,filled",
+            "tooltip": "\n".join(_dist_text(k, m) for k in ("quality", "duration", "cost")),
+        }
+        if schedule is not None:
+            if m.label in order:
+                s, f = times[m.label]
+                lines[0] = f"{order[m.label]}. {head}"
+                lines.insert(2, _html(f"start {fmt_number(s)}  finish {fmt_number(f)}"))
+                attrs.update(penwidth="3", color="#000000")
+                attrs["class"] += " taems-scheduled"
+            else:
+                note = "dropped" if m.label in dropped else "not scheduled"
+                lines.insert(2, note)
+                attrs.update(
+                    fillcolor=_GREY_FILL, color=_GREY_LINE, fontcolor=_GREY_TEXT,
+                    style="rounded,filled,dashed",
+                )
+        attrs["label"] = _label(lines)
+        out.append(f"  {quote(m.label)} {_attrs(attrs)};")
+
+    for r in resources:
+        lines = [_html(r.label), "consumable" if r.consumable else "non-consumable",
+                 _html(f"state {fmt_number(r.state)}")]
+        bounds = f"depleted at {fmt_number(r.depleted_at)}"
+        if r.overloaded_at != float("inf"):
+            bounds += f", overloaded at {fmt_number(r.overloaded_at)}"
+        lines.append(_html(bounds))
+        attrs = {
+            "class": "taems-resource",
+            "fillcolor": _RESOURCE_FILL,
+            "id": f"resource-{r.label}",
+            "label": _label(lines),
+            "shape": "cylinder",
+            "style": "filled",
+        }
+        out.append(f"  {quote(r.label)} {_attrs(attrs)};")
+
+    for parent in [t.label for t in tasks]:
+        for child in structure.children(parent):
+            if child not in labels:
+                continue
+            attrs = {"arrowhead": "none", "class": "taems-subtask",
+                     "id": f"subtask-{parent}-{child}"}
+            if schedule is not None:
+                if child in order or child in chosen_tasks:
+                    attrs.update(penwidth="2.5", color="#000000")
+                else:
+                    attrs.update(color="#c8c8c8")
+            out.append(f"  {quote(parent)} -> {quote(child)} {_attrs(attrs)};")
+
+    resource_labels = {r.label for r in resources}
+    for n in nles:
+        if n.source not in labels or n.target not in labels:
+            continue
+        attrs = _nle_attrs(n)
+        if n.source in resource_labels or n.target in resource_labels:
+            # a resource relation may rank the resource past its methods; one from
+            # the resource (limits) is written reversed so the resource stays below
+            del attrs["constraint"]
+            if n.source in resource_labels:
+                attrs["dir"] = "back"
+                out.append(f"  {quote(n.target)} -> {quote(n.source)} {_attrs(attrs)};")
+                continue
+        out.append(f"  {quote(n.source)} -> {quote(n.target)} {_attrs(attrs)};")
+
+    if legend:
+        out.append(_legend(structure, methods, tasks, nles, colours))
+    out.append("}")
+    return "\n".join(out) + "\n"
+
+
+def _nle_attrs(n: NLE) -> dict[str, str]:
+    style = NLE_STYLES.get(n.kind)
+    colour = style.colour if style else "#000000"
+    attrs = {
+        "arrowhead": style.arrowhead if style else "normal",
+        "class": f"taems-nle taems-{n.kind}",
+        "color": colour,
+        # NLEs must not bend the tree: the hierarchy alone decides the ranks
+        "constraint": "false",
+        "fontcolor": colour,
+        "id": f"nle-{n.label}",
+        "label": n.kind,
+        "penwidth": "1.6",
+        "style": style.line if style else "solid",
+    }
+    details = [f"{n.kind} {n.label}: {n.source} -> {n.target}"]
+    for name in ("delay", "quality_power", "duration_power", "cost_power", "amount"):
+        d = getattr(n, name)
+        if d is not None:
+            details.append(f"{name} E={fmt_number(d.expected())}")
+    attrs["tooltip"] = "\n".join(details)
+    return attrs
+
+
+def _legend(
+    structure: TaskStructure,
+    methods: list[Method],
+    tasks: list[Task],
+    nles: list[NLE],
+    colours: Mapping[str, str],
+) -> str:
+    rows = ['<tr><td colspan="2"><b>Legend</b></td></tr>']
+    used = {m.agent for m in methods} | {t.agent for t in tasks}
+    for a in structure.agents:
+        if a in used:
+            rows.append(f'<tr><td bgcolor="{colours[a]}" width="24"> </td>'
+                        f'<td align="left">agent {_html(a)}</td></tr>')
+    if any(m.agent is None for m in methods):
+        rows.append(f'<tr><td bgcolor="{NO_AGENT_COLOUR}" width="24"> </td>'
+                    '<td align="left">no agent</td></tr>')
+    rows.append('<tr><td colspan="2" align="left">box: task and its QAF</td></tr>')
+    rows.append('<tr><td colspan="2" align="left">rounded: method, expected Q D C</td></tr>')
+    for kind in NLE_STYLES:
+        if any(n.kind == kind for n in nles):
+            st = NLE_STYLES[kind]
+            rows.append(f'<tr><td colspan="2" align="left"><font color="{st.colour}">'
+                        f'<b>{kind}</b> ({st.line} arrow)</font></td></tr>')
+    table = ('<<table border="0" cellborder="0" cellspacing="2" cellpadding="3" '
+             'bgcolor="#fafafa">' + "".join(rows) + "</table>>")
+    attrs = {"class": LEGEND_CLASS, "fontsize": "11", "id": "legend", "label": table,
+             "shape": "box", "style": "rounded", "color": "#c0c0c0"}
+    return f"  {quote('taems legend')} {_attrs(attrs)};"
+
+
+def _label_html_caption(lines: list[str]) -> str:
+    return "<" + "<br/>".join(_html(x) for x in lines) + ">"
+
+
+def _darker(colour: str) -> str:
+    """The same hue at 60% brightness: a border that goes with an agent's fill."""
+    r, g, b = (int(colour[i : i + 2], 16) for i in (1, 3, 5))
+    return "#{:02x}{:02x}{:02x}".format(*(int(x * 0.6) for x in (r, g, b)))
