@@ -39,6 +39,7 @@ __all__ = [
     "CONCRETE",
     "BUILDING_CODES",
     "AREA_KINDS",
+    "ROAD_KINDS",
     "MAX_HP",
     "Edge",
     "Area",
@@ -62,6 +63,8 @@ AREA_KINDS = (
     "gas_station",
     "hydrant",
 )
+#: Kinds that are roads (RCRS's Hydrant is a Road); every other kind is a building.
+ROAD_KINDS = frozenset({"road", "hydrant"})
 MAX_HP = 10000
 
 
@@ -101,7 +104,7 @@ class Area:
     building fields (``floors``, ``building_code``, ``brokenness``, ``importance``)
     are meaningful for buildings only; the refuge fields (``bed_capacity``,
     ``refill_capacity``, ``occupied_beds``, ``waiting_list``) for refuges only;
-    ``blockades`` for roads only.
+    ``blockades`` for roads only. ``ground_area_m2`` is RCRS's groundArea.
     """
 
     id: EntityId
@@ -112,6 +115,7 @@ class Area:
     floors: int = 1
     building_code: int = WOOD
     importance: int = 1
+    ground_area_m2: int = 0
     brokenness: int = 0
     bed_capacity: int = 0
     refill_capacity: int = 0
@@ -131,12 +135,12 @@ class Area:
 
     @property
     def is_road(self) -> bool:
-        return self.kind == "road"
+        return self.kind in ROAD_KINDS
 
     @property
     def is_building(self) -> bool:
         """True for every non-road area (refuges and special buildings included)."""
-        return self.kind != "road"
+        return self.kind not in ROAD_KINDS
 
     @property
     def is_refuge(self) -> bool:
@@ -307,11 +311,12 @@ class World:
 
     # --- selections -----------------------------------------------------------------
     def roads(self) -> Iterator[Area]:
-        return (a for a in self.areas.values() if a.kind == "road")
+        """Every road (hydrants included)."""
+        return (a for a in self.areas.values() if a.kind in ROAD_KINDS)
 
     def buildings(self) -> Iterator[Area]:
         """Every non-road area: plain buildings, refuges and special buildings."""
-        return (a for a in self.areas.values() if a.kind != "road")
+        return (a for a in self.areas.values() if a.kind not in ROAD_KINDS)
 
     def refuges(self) -> Iterator[Area]:
         return (a for a in self.areas.values() if a.kind == "refuge")

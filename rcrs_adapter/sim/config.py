@@ -1,0 +1,554 @@
+"""RCRS configuration: the ``.cfg`` syntax, the keys the simulator reads, and overrides.
+
+Syntax (RCRS's ``rescuecore2.config.Config``; SPEC section 7): one ``key: value``
+(also ``key : value``, ``key=value``, ``key:value``) per line; ``key +: value``
+appends to the key's value with a space; ``!include PATH`` reads another file,
+relative to the including one; ``#`` starts a comment to the end of the line.
+Every key of the real config files loads, whether the simulator reads it or not.
+(RCRS also treats ``key=value`` as an append when the key is already set; we
+treat it as ``key: value``, which is what every shipped file means by it.)
+
+The registry :data:`KNOWN_KEYS` holds every key some module of the simulator reads,
+with its default (SPEC section 4: the values of RCRS's own test-map config).
+Modules declare the keys they read with :func:`register_keys`; a key given as an
+override (``--set KEY=VALUE`` or ``overrides=``) that is not registered is an
+error naming the closest known key. Keys may carry ``{n}`` for an index
+(``comms.channels.{n}.type``).
+
+>>> cfg = Config({"clear.repair.rate": "20"})
+>>> cfg.get_int("clear.repair.rate"), cfg.get_float("collapse.floor-height")
+(20, 7.0)
+>>> cfg.with_overrides({"clear.repair.rat": 5})
+Traceback (most recent call last):
+...
+rcrs_adapter.sim.errors.UnknownConfigKey: override: unknown config key 'clear.repair.rat' (did you mean 'clear.repair.rate'?)
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from rcrs_adapter.sim.errors import ConfigError, UnknownConfigKey
+
+__all__ = [
+    "Key",
+    "KNOWN_KEYS",
+    "register_keys",
+    "known_key",
+    "Config",
+    "parse_config_text",
+    "load_config",
+    "default_config",
+    "default_config_dir",
+    "comms_preset",
+    "COMMS_PRESETS",
+    "parse_override",
+    "format_value",
+]
+
+_TRUE = {"true", "t", "yes", "y", "1"}
+_FALSE = {"false", "f", "no", "n", "0"}
+
+
+def format_value(value: Any) -> str:
+    """A Python value as a config string (``True`` -> ``"true"``)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return str(value)
+
+
+@dataclass(frozen=True, slots=True)
+class Key:
+    """A key some module reads: its default (``None``: no default) and value type
+    (``"int"``, ``"float"``, ``"bool"`` or ``"str"``)."""
+
+    name: str
+    default: str | None
+    type: str
+    module: str = ""
+
+    def check(self, value: str, *, where: str) -> None:
+        """Raise :class:`ConfigError` when ``value`` does not parse as this key's type."""
+        try:
+            _convert(value, self.type)
+        except ValueError:
+            raise ConfigError(
+                f"{self.name} = {value!r}: expected {_TYPE_NAMES[self.type]}", file=where
+            ) from None
+
+
+_TYPE_NAMES = {"int": "an integer", "float": "a number", "bool": "true or false", "str": "text"}
+
+
+def _convert(value: str, type_: str) -> Any:
+    if type_ == "int":
+        try:
+            return int(value)
+        except ValueError:
+            as_float = float(value)  # "10.0" is an int for us; RCRS would refuse it
+            if not as_float.is_integer():
+                raise
+            return int(as_float)
+    if type_ == "float":
+        return float(value)
+    if type_ == "bool":
+        lowered = value.strip().lower()
+        if lowered in _TRUE:
+            return True
+        if lowered in _FALSE:
+            return False
+        raise ValueError(value)
+    return value
+
+
+def _type_of(value: Any) -> str:
+    if isinstance(value, bool):
+        return "bool"
+    if isinstance(value, int):
+        return "int"
+    if isinstance(value, float):
+        return "float"
+    return "str"
+
+
+#: Every key a module of the simulator reads, by name (``{n}`` for an index).
+KNOWN_KEYS: dict[str, Key] = {}
+_PATTERNS: dict[str, tuple[re.Pattern[str], Key]] = {}
+
+
+def register_keys(keys: Mapping[str, Any], *, module: str = "") -> None:
+    """Declare keys a module reads, each with its default.
+
+    A default may be a Python value (its type becomes the key's type), ``None``
+    (no default: the key must come from the files or an override; typed ``str``),
+    or a ``(default, type)`` pair. Registering a key again replaces it.
+
+    >>> register_keys({"example.rate": 1.5}, module="doc")
+    >>> KNOWN_KEYS["example.rate"]
+    Key(name='example.rate', default='1.5', type='float', module='doc')
+    >>> _ = KNOWN_KEYS.pop("example.rate")
+    """
+    for name, spec in keys.items():
+        if isinstance(spec, tuple):
+            default, type_ = spec
+        else:
+            default, type_ = spec, ("str" if spec is None else _type_of(spec))
+        key = Key(name, None if default is None else format_value(default), type_, module)
+        KNOWN_KEYS[name] = key
+        if "{n}" in name:
+            regex = re.escape(name).replace(re.escape("{n}"), r"\d+")
+            _PATTERNS[name] = (re.compile(regex + r"\Z"), key)
+
+
+def known_key(name: str) -> Key | None:
+    """The registered key ``name`` matches (directly or through an ``{n}`` pattern)."""
+    key = KNOWN_KEYS.get(name)
+    if key is not None and "{n}" not in name:
+        return key
+    for regex, pattern_key in _PATTERNS.values():
+        if regex.match(name):
+            return pattern_key
+    return None
+
+
+def _closest_key(name: str) -> str | None:
+    candidates = [k for k in KNOWN_KEYS]
+    close = difflib.get_close_matches(name, candidates, n=1, cutoff=0.6)
+    if close:
+        return close[0]
+    # a long key with a wrong first part still deserves a hint: compare the tails
+    tail = name.rsplit(".", 1)[-1]
+    same_tail = [k for k in candidates if k.rsplit(".", 1)[-1] == tail]
+    return same_tail[0] if len(same_tail) == 1 else None
+
+
+# --- the defaults of SPEC section 4 (RCRS's test-map config) -------------------------
+_CODES = ("wood", "steel", "concrete")
+_CLASSES = ("none", "partial", "half", "all")
+_AGENT_KINDS = ("police", "ambulance", "fire")
+
+
+def _builtin_keys() -> dict[str, Any]:
+    keys: dict[str, Any] = {
+        "random.seed": 1023,
+        "kernel.timesteps": 300,
+        "kernel.agents.think-time": 1000,
+        "kernel.agents.ignoreuntil": 3,
+        # GIS (scenario.py)
+        "gis.map.max-floor": 3,
+        "gis.map.max-building-code": 2,
+        "gis.map.floor-placement.random": True,
+        "gis.map.floor-placement.random.floor-rate.{n}": (None, "int"),
+        "gis.map.floor-placement.random.floor-rate.1": 2,
+        "gis.map.floor-placement.random.floor-rate.2": 1,
+        "gis.map.floor-placement.random.floor-rate.3": 1,
+        "gis.map.building-code-placement.random": True,
+        "gis.map.building-code-placement.random.code-rate.{n}": (None, "int"),
+        "gis.map.building-code-placement.random.code-rate.0": 75,
+        "gis.map.building-code-placement.random.code-rate.1": 20,
+        "gis.map.building-code-placement.random.code-rate.2": 5,
+        "gis.map.refuge.default-bedCapacity": 1000,
+        "gis.map.refuge.default-refillCapacity": 1000,
+        "fire.tank.maximum": 15000,
+        # collapse (collapse.py)
+        "collapse.create-road-blockages": True,
+        "collapse.floor-height": 7.0,
+        "collapse.wall-extent.min": 0.4,
+        "collapse.wall-extent.max": 1.0,
+        # clear
+        "clear.repair.rate": 15,
+        "clear.repair.distance": 10000,
+        "clear.repair.rad": 2000,
+        # perception
+        "perception.los.max-distance": 30000,
+        "perception.los.ray-count": 72,
+        "perception.los.precision.hp": 1000,
+        "perception.los.precision.damage": 50,
+        # civilians
+        "civilian.help.probability": 0.1,
+        "civilian.ouch.probability": 0.1,
+        "civilian.conscious.threshold": 2500,
+        # communication: comms-05-medium
+        "comms.channels.count": 4,
+        "comms.channels.max.platoon": 1,
+        "comms.channels.max.centre": 2,
+        "comms.channels.{n}.type": (None, "str"),
+        "comms.channels.{n}.range": (None, "int"),
+        "comms.channels.{n}.messages.size": (None, "int"),
+        "comms.channels.{n}.messages.max": (None, "int"),
+        "comms.channels.{n}.bandwidth": (None, "int"),
+        "comms.channels.0.type": "voice",
+        "comms.channels.0.range": 30000,
+        "comms.channels.0.messages.size": 256,
+        "comms.channels.0.messages.max": 1,
+    }
+    for direction in ("input", "output"):
+        for noise in ("dropout", "failure"):
+            keys[f"comms.channels.{{n}}.noise.{direction}.{noise}.use"] = (None, "bool")
+            keys[f"comms.channels.{{n}}.noise.{direction}.{noise}.p"] = (None, "float")
+    keys["comms.channels.0.noise.input.dropout.use"] = True
+    keys["comms.channels.0.noise.input.dropout.p"] = 0.1
+    for channel in (1, 2, 3):
+        keys[f"comms.channels.{channel}.type"] = "radio"
+        keys[f"comms.channels.{channel}.bandwidth"] = 1024
+        keys[f"comms.channels.{channel}.noise.input.failure.use"] = True
+        keys[f"comms.channels.{channel}.noise.input.failure.p"] = 0.1
+        keys[f"comms.channels.{channel}.noise.output.dropout.use"] = True
+        keys[f"comms.channels.{channel}.noise.output.dropout.p"] = 0.05
+    damage_classes = {
+        "wood": (0.2, 0.15, 0.15, 0.1, 0.4),
+        "steel": (0.2, 0.2, 0.2, 0.2, 0.2),
+        "concrete": (0.35, 0.25, 0.2, 0.1, 0.1),
+    }
+    for code, probabilities in damage_classes.items():
+        for degree, p in zip(("destroyed", "severe", "moderate", "slight", "none"), probabilities):
+            keys[f"collapse.{code}.p-{degree}"] = p
+    for degree, mean in (("destroyed", 100), ("severe", 75), ("moderate", 50), ("slight", 25)):
+        keys[f"collapse.{degree}.mean"] = float(mean)
+        keys[f"collapse.{degree}.sd"] = 5.0
+    # misc: burial and injury (SPEC section 4 "Injury")
+    buriedness_values = {"wood": (20, 30, 60), "steel": (20, 35, 70), "concrete": (35, 60, 80)}
+    for code in _CODES:
+        keys[f"misc.buriedness.{code}.none.value"] = 0
+        keys[f"misc.buriedness.{code}.none.rate"] = 0.0
+        for level, value in zip(("partial", "half", "all"), buriedness_values[code]):
+            keys[f"misc.buriedness.{code}.{level}.value"] = value
+            keys[f"misc.buriedness.{code}.{level}.rate"] = 1.0 if code == "wood" else 0.008
+    injury_rates = {
+        "collapse": {"wood": (0.5, 0.3, 0.02), "steel": (0.1, 0.03, 0.005), "concrete": (0.1, 0.03, 0.005)},
+        "bury": {code: (0.4, 0.5, 0.1) for code in _CODES},
+        "fire": {code: (0.4, 0.2, 0.1) for code in _CODES},
+    }
+    injury_amounts = {"collapse": (2, 10, 10000), "bury": (3, 15, 100), "fire": (5, 20, 100)}
+    multipliers = {"collapse": (0.2, 0.2, 0.2), "bury": (0.2, 0.2, 0.2), "fire": (1.0, 1.0, 0.2)}
+    progression = {"collapse": (0.00025, 0.01), "bury": (0.000035, 0.01), "fire": (0.00025, 0.03)}
+    severities = ("slight", "serious", "critical")
+    for cause, by_code in injury_rates.items():
+        for code in _CODES:
+            for level in _CLASSES:
+                rates = by_code[code] if (level != "none" or cause == "fire") else (0.0, 0.0, 0.0)
+                for severity, rate in zip(severities, rates):
+                    keys[f"misc.injury.{cause}.{code}.{level}.{severity}"] = float(rate)
+        for severity, amount in zip(severities, injury_amounts[cause]):
+            keys[f"misc.injury.{cause}.{severity}"] = amount  # an int: RCRS reads it with getIntValue
+        for kind, multiplier in zip(("police", "ambulance", "fire"), multipliers[cause]):
+            keys[f"misc.injury.{cause}.multiplier.{kind}"] = multiplier
+        k, l = progression[cause]
+        keys[f"misc.injury.{cause}.k"] = k
+        keys[f"misc.injury.{cause}.l"] = l
+        keys[f"misc.injury.{cause}.noise.mean"] = 0.1
+        keys[f"misc.injury.{cause}.noise.sd"] = 0.01
+    return keys
+
+
+register_keys(_builtin_keys(), module="rcrs_adapter.sim")
+
+
+# --- the file syntax -------------------------------------------------------------------
+_INCLUDE = re.compile(r"!include\s*(.*)\Z")
+
+
+def _strip_comment(line: str) -> str:
+    hash_index = line.find("#")
+    return (line if hash_index < 0 else line[:hash_index]).strip()
+
+
+def parse_config_text(
+    text: str,
+    *,
+    name: str = "<config>",
+    base_dir: Path | None = None,
+    into: dict[str, str] | None = None,
+    _stack: tuple[Path, ...] = (),
+) -> dict[str, str]:
+    """Parse config text into ``into`` (a new dict by default) and return it.
+
+    ``!include`` paths resolve against ``base_dir``; without one an include is an
+    error. Errors name the file and line.
+    """
+    data: dict[str, str] = {} if into is None else into
+    for number, raw in enumerate(text.splitlines(), start=1):
+        line = _strip_comment(raw)
+        if not line:
+            continue
+        where = f"{name}:{number}"
+        include = _INCLUDE.match(line)
+        if include:
+            target = include.group(1).strip()
+            if not target:
+                raise ConfigError("empty !include directive", file=where)
+            if base_dir is None:
+                raise ConfigError(f"cannot resolve !include {target} here", file=where)
+            _read_file(base_dir / target, data, where=where, stack=_stack)
+            continue
+        key, value, append = _split_line(line, where)
+        if append and data.get(key):
+            data[key] = f"{data[key]} {value}"
+        else:
+            data[key] = value
+    return data
+
+
+def _split_line(line: str, where: str) -> tuple[str, str, bool]:
+    plus = line.find("+:")
+    colon = line.find(":")
+    equals = line.find("=")
+    positions = [p for p in (colon, equals) if p >= 0]
+    if not positions:
+        raise ConfigError(f"expected 'key: value', got {line!r}", file=where)
+    split = min(positions)
+    append = plus >= 0 and plus + 1 == colon and plus < (equals if equals >= 0 else len(line))
+    key = line[: plus if append else split].strip()
+    value = line[split + 1 :].strip()
+    if not key:
+        raise ConfigError(f"empty key in {line!r}", file=where)
+    if not value:
+        raise ConfigError(f"empty value for key {key!r}", file=where)
+    return key, value, append
+
+
+def _read_file(path: Path, data: dict[str, str], *, where: str | None, stack: tuple[Path, ...]) -> None:
+    resolved = path.resolve()
+    if resolved in stack:
+        raise ConfigError(f"!include cycle through {path}", file=where)
+    if path.is_dir():  # RCRS reads every file of an included directory
+        for child in sorted(path.iterdir()):
+            if child.is_file():
+                _read_file(child, data, where=where, stack=stack + (resolved,))
+        return
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(f"no such config file {path}", file=where) from None
+    except (OSError, UnicodeDecodeError) as err:
+        raise ConfigError(f"cannot read {path}: {err}", file=where) from None
+    parse_config_text(text, name=str(path), base_dir=path.parent, into=data, _stack=stack + (resolved,))
+
+
+def parse_override(text: str) -> tuple[str, str]:
+    """Split a command-line ``KEY=VALUE`` (``KEY:VALUE`` also works).
+
+    >>> parse_override("clear.repair.rate=20")
+    ('clear.repair.rate', '20')
+    """
+    key, value, _ = _split_line(text.strip(), "--set")
+    return key, value
+
+
+# --- the Config value --------------------------------------------------------------------
+class Config(Mapping[str, str]):
+    """A loaded configuration: the files' key/value strings plus overrides, read
+    through typed getters that fall back to the registered defaults.
+
+    As a mapping it holds what the files and overrides set (strings); use
+    :meth:`as_strings` for that plus every registered default.
+    """
+
+    __slots__ = ("_data", "source")
+
+    def __init__(self, data: Mapping[str, Any] | None = None, *, source: str | None = None) -> None:
+        self._data: dict[str, str] = {k: format_value(v) for k, v in (data or {}).items()}
+        self.source = source
+
+    # Mapping
+    def __getitem__(self, key: str) -> str:
+        return self._data[key]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._data)
+
+    def __len__(self) -> int:
+        return len(self._data)
+
+    def __repr__(self) -> str:
+        return f"Config({len(self._data)} keys, source={self.source!r})"
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, Config):
+            return self._data == other._data
+        return NotImplemented
+
+    __hash__ = None  # type: ignore[assignment]
+
+    # typed access
+    def raw(self, key: str) -> str:
+        """The value of ``key``: from the files/overrides, else the registered default."""
+        value = self._data.get(key)
+        if value is not None:
+            return value
+        known = known_key(key)
+        if known is not None and known.default is not None and known.name == key:
+            return known.default
+        raise ConfigError(f"no value for config key {key!r}", file=self.source)
+
+    def _typed(self, key: str, type_: str, default: Any) -> Any:
+        try:
+            value = self.raw(key)
+        except ConfigError:
+            if default is not _MISSING:
+                return default
+            raise
+        try:
+            return _convert(value, type_)
+        except ValueError:
+            raise ConfigError(f"{key} = {value!r}: expected {_TYPE_NAMES[type_]}", file=self.source) from None
+
+    def get_str(self, key: str, default: Any = None) -> Any:
+        return self._typed(key, "str", default if default is not None else _MISSING)
+
+    def get_int(self, key: str, default: Any = None) -> int:
+        return self._typed(key, "int", default if default is not None else _MISSING)
+
+    def get_float(self, key: str, default: Any = None) -> float:
+        return self._typed(key, "float", default if default is not None else _MISSING)
+
+    def get_bool(self, key: str, default: Any = None) -> bool:
+        return self._typed(key, "bool", default if default is not None else _MISSING)
+
+    def get_list(self, key: str, default: Any = None) -> list[str]:
+        """RCRS's array value: split on spaces and commas."""
+        value = self._typed(key, "str", default if default is not None else _MISSING)
+        if isinstance(value, list):
+            return value
+        return [token for token in re.split(r"[ ,]", value) if token]
+
+    def is_defined(self, key: str) -> bool:
+        return key in self._data
+
+    # derived configs
+    def with_overrides(self, overrides: Mapping[str, Any] | None, *, where: str = "override") -> Config:
+        """A copy with ``overrides`` applied. Each key must be one a module reads
+        (:data:`KNOWN_KEYS`) and each value must parse as that key's type."""
+        data = dict(self._data)
+        for key, value in (overrides or {}).items():
+            known = known_key(key)
+            if known is None:
+                raise UnknownConfigKey(key, _closest_key(key), file=where)
+            text = format_value(value)
+            known.check(text, where=where)
+            data[key] = text
+        result = Config(data, source=self.source)
+        return result
+
+    def with_comms_preset(self, name: str) -> Config:
+        """A copy whose ``comms.*`` keys come from a bundled preset
+        (:data:`COMMS_PRESETS`, e.g. ``"comms-01-full"``)."""
+        data = {k: v for k, v in self._data.items() if not k.startswith("comms.")}
+        data.update(comms_preset(name))
+        return Config(data, source=self.source)
+
+    def as_strings(self) -> dict[str, str]:
+        """Every registered default, overlaid with what the files and overrides set."""
+        merged = {k.name: k.default for k in KNOWN_KEYS.values() if k.default is not None and "{n}" not in k.name}
+        merged.update(self._data)
+        return dict(sorted(merged.items()))
+
+
+_MISSING = object()
+
+
+# --- loading -------------------------------------------------------------------------------
+def default_config_dir() -> Path:
+    """The bundled config folder: RCRS's own test-map config (``kernel.cfg`` and
+    everything it includes, the comms presets among them)."""
+    return Path(str(resources.files("rcrs_adapter.sim").joinpath("data", "config")))
+
+
+#: The comms presets shipped with RCRS (``config/comms/*.cfg``), by name.
+COMMS_PRESETS = (
+    "comms-01-full",
+    "comms-02-unreliable",
+    "comms-03-mixed",
+    "comms-04-many",
+    "comms-05-medium",
+    "comms-06-none",
+    "very-limited",
+)
+
+
+def comms_preset(name: str) -> dict[str, str]:
+    """The keys of a bundled comms preset."""
+    if name not in COMMS_PRESETS:
+        close = difflib.get_close_matches(name, COMMS_PRESETS, n=1)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        raise ConfigError(f"unknown comms preset {name!r}{hint}; known: {', '.join(COMMS_PRESETS)}")
+    data: dict[str, str] = {}
+    _read_file(default_config_dir() / "comms" / f"{name}.cfg", data, where=None, stack=())
+    return data
+
+
+def load_config(path: str | Path, *, overrides: Mapping[str, Any] | None = None) -> Config:
+    """Read a config file, or a config folder as the RCRS kernel does.
+
+    A folder is read through its ``kernel.cfg`` (which includes the simulators'
+    files) when it has one, else every ``*.cfg`` file in it, in name order.
+    """
+    path = Path(path)
+    data: dict[str, str] = {}
+    if path.is_dir():
+        entry = path / "kernel.cfg"
+        if entry.is_file():
+            _read_file(entry, data, where=None, stack=())
+        else:
+            files = sorted(p for p in path.glob("*.cfg") if p.is_file())
+            if not files:
+                raise ConfigError("no kernel.cfg and no .cfg files in the config folder", file=path)
+            for file in files:
+                _read_file(file, data, where=None, stack=())
+    elif path.exists():
+        _read_file(path, data, where=None, stack=())
+    else:
+        raise ConfigError("no such config file or folder", file=path)
+    config = Config(data, source=str(path))
+    return config.with_overrides(overrides) if overrides else config
+
+
+def default_config(*, overrides: Mapping[str, Any] | None = None) -> Config:
+    """The bundled RCRS test-map configuration."""
+    return load_config(default_config_dir(), overrides=overrides)
