@@ -1,0 +1,221 @@
+"""Path planning over the area graph of a :class:`~rcrs_adapter.sim.api.StaticMap`,
+ignoring blockades, as ADF's planners do.
+
+Two planners, both shared by every agent on the same map (the graph is static):
+
+* :meth:`PathPlanner.path` is ADF's ``DijkstraPathPlanning``, which despite its name is
+  a breadth-first search by hops: it returns the path to the target that is fewest
+  areas away, ties broken by the order in which Java iterates each area's
+  neighbour set. One search tree per start area is cached, so asking again from the
+  same area is a dictionary walk. Its quirks are kept: the path leaves out the start
+  area (unless the start is a target, then it is ``[start]``), and when no target is
+  reachable it returns the path to the last area the search reached instead of
+  nothing.
+* :meth:`PathPlanner.distances` is a true Dijkstra over travel distance (area centre
+  to edge midpoints), for agent sets that want metres rather than hops.
+
+Examples
+--------
+>>> from rcrs_adapter.sim.api import StaticArea, StaticEdge, StaticMap
+>>> def road(i, x, nbrs):
+...     edges = tuple(StaticEdge((x, 0.0), (x, 10.0), n) for n in nbrs)
+...     return StaticArea(i, "road", x, 5.0, edges, tuple(nbrs))
+>>> chain = StaticMap({1: road(1, 0, [2]), 2: road(2, 10, [1, 3]), 3: road(3, 20, [2])}, {})
+>>> planner = shared_planner(chain)
+>>> planner.path(1, [3])
+[2, 3]
+>>> planner.path(2, [2])
+[2]
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+import weakref
+from collections import OrderedDict, deque
+from collections.abc import Callable, Collection, Iterable
+from typing import TypeVar
+
+from rcrs_adapter.sim.agents._java import hashset_order
+from rcrs_adapter.sim.api import EntityId, StaticMap
+
+__all__ = ["SearchTree", "PathPlanner", "shared_planner", "per_map", "edge_midpoint"]
+
+T = TypeVar("T")
+
+_PER_MAP: dict[tuple[int, str], object] = {}
+
+
+def per_map(static_map: StaticMap, key: str, build: Callable[[StaticMap], T]) -> T:
+    """One ``build(static_map)`` per map and key, shared by all the agents on it and
+    dropped with the map.
+
+    ``StaticMap`` holds dicts, so it cannot key a ``WeakKeyDictionary``; the cache is
+    keyed by identity and cleared by a finalizer.
+    """
+    slot = (id(static_map), key)
+    value = _PER_MAP.get(slot)
+    if value is None:
+        value = build(static_map)
+        _PER_MAP[slot] = value
+        weakref.finalize(static_map, _PER_MAP.pop, slot, None)
+    return value  # type: ignore[return-value]
+
+
+def edge_midpoint(static_map: StaticMap, area: EntityId, neighbour: EntityId) -> tuple[float, float] | None:
+    """Midpoint of the first edge of ``area`` leading to ``neighbour`` (ADF's
+    ``getEdgeTo``), or None."""
+    for edge in static_map.areas[area].edges:
+        if edge.neighbour == neighbour:
+            return ((edge.start[0] + edge.end[0]) / 2.0, (edge.start[1] + edge.end[1]) / 2.0)
+    return None
+
+
+class SearchTree:
+    """A breadth-first search from ``root`` over the whole reachable graph.
+
+    ``rank[a]`` is the position at which the search discovers area ``a`` (the root is
+    0); ADF's early-stopping search finds, among a set of targets, exactly the one of
+    lowest rank, along the tree path.
+    """
+
+    __slots__ = ("root", "order", "rank", "parent")
+
+    def __init__(self, root: EntityId, neighbours: dict[EntityId, tuple[EntityId, ...]]) -> None:
+        self.root = root
+        order = [root]
+        parent: dict[EntityId, EntityId] = {root: root}
+        queue = deque((root,))
+        while queue:
+            node = queue.popleft()
+            for nxt in neighbours.get(node, ()):
+                if nxt not in parent:
+                    parent[nxt] = node
+                    order.append(nxt)
+                    queue.append(nxt)
+        self.order = order
+        self.parent = parent
+        self.rank = {node: i for i, node in enumerate(order)}
+
+    def path_to(self, goal: EntityId) -> list[EntityId]:
+        """The tree path to ``goal``, without the root (``[root]`` for the root)."""
+        if goal == self.root:
+            return [goal]
+        path = []
+        parent = self.parent
+        node = goal
+        while node != self.root:
+            path.append(node)
+            node = parent[node]
+        path.reverse()
+        return path
+
+
+class PathPlanner:
+    """Paths over one map's area graph (see the module docstring)."""
+
+    def __init__(self, static_map: StaticMap, max_trees: int = 4096) -> None:
+        areas = static_map.areas
+        self.static_map = static_map
+        # Area.getNeighbours(): passable edges in order; the planner puts them in a
+        # HashSet, which fixes the order the search visits them in.
+        self.neighbours: dict[EntityId, tuple[EntityId, ...]] = {
+            area.id: tuple(
+                n for n in hashset_order(e.neighbour for e in area.edges if e.neighbour is not None) if n in areas
+            )
+            for area in areas.values()
+        }
+        self._trees: OrderedDict[EntityId, SearchTree] = OrderedDict()
+        self._max_trees = max_trees
+        self._distance_trees: OrderedDict[EntityId, tuple[dict, dict]] = OrderedDict()
+
+    # --- ADF's hop search -------------------------------------------------------------
+    def tree(self, start: EntityId) -> SearchTree:
+        tree = self._trees.get(start)
+        if tree is None:
+            tree = SearchTree(start, self.neighbours)
+            self._trees[start] = tree
+            if len(self._trees) > self._max_trees:
+                self._trees.popitem(last=False)
+        else:
+            self._trees.move_to_end(start)
+        return tree
+
+    def nearest(self, start: EntityId, targets: Iterable[EntityId]) -> EntityId | None:
+        """The target ADF's search reaches first from ``start``, or None."""
+        rank = self.tree(start).rank
+        best, best_rank = None, None
+        for target in targets:
+            r = rank.get(target)
+            if r is not None and (best_rank is None or r < best_rank):
+                best, best_rank = target, r
+        return best
+
+    def path(self, start: EntityId, targets: Collection[EntityId] | EntityId) -> list[EntityId]:
+        """ADF ``DijkstraPathPlanning.calc()`` from ``start`` to the nearest of
+        ``targets`` (one id or a collection), quirks included."""
+        if isinstance(targets, int):
+            targets = (targets,)
+        tree = self.tree(start)
+        goal = self.nearest(start, targets)
+        if goal is None:
+            goal = tree.order[-1]  # no target reachable: ADF walks back from the last area
+        return tree.path_to(goal)
+
+    # --- distances --------------------------------------------------------------------
+    def distances(self, start: EntityId) -> tuple[dict[EntityId, float], dict[EntityId, EntityId]]:
+        """Dijkstra by travel distance (mm) from ``start``'s centre through edge
+        midpoints: ``(distance, parent)`` for every reachable area."""
+        cached = self._distance_trees.get(start)
+        if cached is not None:
+            self._distance_trees.move_to_end(start)
+            return cached
+        areas = self.static_map.areas
+        # a node is (area, entry point); the cost of crossing an area is the straight
+        # line from where one enters to the midpoint of the edge one leaves by
+        origin = areas[start]
+        best: dict[EntityId, float] = {start: 0.0}
+        entry: dict[EntityId, tuple[float, float]] = {start: (origin.x, origin.y)}
+        parent: dict[EntityId, EntityId] = {start: start}
+        heap = [(0.0, start)]
+        done: set[EntityId] = set()
+        while heap:
+            d, node = heapq.heappop(heap)
+            if node in done:
+                continue
+            done.add(node)
+            ex, ey = entry[node]
+            for nxt in self.neighbours[node]:
+                if nxt in done:
+                    continue
+                mid = edge_midpoint(self.static_map, node, nxt)
+                if mid is None:
+                    continue
+                nd = d + math.hypot(mid[0] - ex, mid[1] - ey)
+                if nd < best.get(nxt, math.inf):
+                    best[nxt] = nd
+                    entry[nxt] = mid
+                    parent[nxt] = node
+                    heapq.heappush(heap, (nd, nxt))
+        result = (best, parent)
+        self._distance_trees[start] = result
+        if len(self._distance_trees) > self._max_trees:
+            self._distance_trees.popitem(last=False)
+        return result
+
+    def shortest_path(self, start: EntityId, goal: EntityId) -> list[EntityId] | None:
+        """The shortest path by travel distance, both ends included, or None."""
+        _, parent = self.distances(start)
+        if goal not in parent:
+            return None
+        path = [goal]
+        while path[-1] != start:
+            path.append(parent[path[-1]])
+        path.reverse()
+        return path
+
+
+def shared_planner(static_map: StaticMap) -> PathPlanner:
+    """The :class:`PathPlanner` of ``static_map``, shared by every agent on it."""
+    return per_map(static_map, "planner", PathPlanner)
