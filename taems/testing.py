@@ -1,0 +1,261 @@
+"""Checks any scheduler's output must pass, for testing your own scheduler.
+
+:func:`check_schedule` raises an :class:`AssertionError` that lists every broken
+invariant, so it reads well inside a test (and under Hypothesis, whose shrinking
+then finds the smallest structure that breaks your scheduler).
+:func:`schedule_problems` returns the same findings as values.
+
+The invariants, with times as the schedule states them (expected start and finish):
+
+``shape``
+    ``methods``, ``agents``, ``start`` and ``finish`` have one entry per method; each
+    method exists in the structure and runs once; times are finite, start at or after
+    0, finish at or after start; methods are listed in order of start.
+``agent``
+    Each method runs on its own agent (or, when it has none, its nearest ancestor's).
+``one-at-a-time``
+    An agent runs one method at a time: its methods' intervals do not overlap.
+``window``
+    A method starts at or after its earliest start time and finishes by its deadline,
+    both intersected along its path from the root (SPEC 1.3).
+``enables``
+    A method below the target of an ``enables`` starts only once the source is active
+    (plus the delay's expected value); a source that never runs enables nothing.
+``disables``
+    No method below the target of a ``disables`` starts after the source is active.
+``qaf``
+    At most one child of a ``q_exactly_one`` task has methods in the schedule; the
+    children of a ``q_seq_*`` task run in subtask order.
+
+A source task is *active* once it can have quality: for AND-like QAFs (``q_min``,
+``q_sum_all``, ``q_seq_*``) when its last child is active, for the others when its
+first child is; a method when it finishes.
+
+Examples
+--------
+>>> from taems.dtc.types import Schedule
+>>> from taems.model import NLE, Distribution, Method, Outcome, Task, TaskStructure
+>>> one = (Outcome.certain(quality=1, duration=2),)
+>>> s = TaskStructure(forms=(
+...     Task("T", qaf="q_sum", subtasks=("a", "b")),
+...     Method("a", agent="X", supertasks=("T",), outcomes=one),
+...     Method("b", agent="Y", supertasks=("T",), outcomes=one),
+...     NLE("enables", "e", "a", "b"),
+... ))
+>>> late = Schedule(methods=("a", "b"), agents=("X", "Y"), start=(0.0, 1.0), finish=(2.0, 3.0),
+...                 quality=Distribution.point(2), duration=Distribution.point(3),
+...                 cost=Distribution.point(0), goodness=1.0)
+>>> check_schedule(s, late)
+Traceback (most recent call last):
+...
+AssertionError: the schedule breaks 1 invariant:
+  - enables: b starts at 1, before its enabler a is active at 2 (enables e)
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from taems.model import QAF_ALIASES, TaskStructure
+
+__all__ = ["Problem", "check_schedule", "schedule_problems", "activation_times", "effective_agent"]
+
+_AND_LIKE = {"q_min", "q_sum_all", "q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"}
+_SEQ = {"q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"}
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One broken invariant: its ``rule`` (see the module docs), the method that
+    breaks it (when one does), and a sentence saying what is wrong."""
+
+    rule: str
+    method: str | None
+    message: str
+
+    def __str__(self) -> str:
+        return f"{self.rule}: {self.message}"
+
+
+def _num(x: float) -> str:
+    return f"{x:g}"
+
+
+def _close_le(a: float, b: float) -> bool:
+    """a <= b up to rounding in the times."""
+    return a <= b + 1e-6 * max(1.0, abs(a), abs(b))
+
+
+def effective_agent(structure: TaskStructure, label: str) -> str | None:
+    """The agent that runs ``label``: its own, else its nearest ancestor's, else None."""
+    stack, seen = [label], set()
+    while stack:
+        cur = stack.pop(0)
+        if cur in seen:
+            continue
+        seen.add(cur)
+        node = structure.node(cur) if cur in structure else None
+        if node is not None and node.agent:
+            return node.agent
+        stack.extend(structure.parents(cur))
+    return None
+
+
+def activation_times(structure: TaskStructure, finish: Mapping[str, float]) -> dict[str, float]:
+    """When each task and method is first active (``math.inf`` when never), given the
+    finish times of the methods that run."""
+    memo: dict[str, float] = {}
+
+    def active(label: str, path: frozenset[str] = frozenset()) -> float:
+        if label in memo:
+            return memo[label]
+        if label in structure.methods:
+            t = finish.get(label, math.inf)
+        elif label in structure.tasks and label not in path:
+            kids = [active(k, path | {label}) for k in structure.children(label)]
+            qaf = QAF_ALIASES.get(structure.task(label).qaf, structure.task(label).qaf)
+            if not kids:
+                t = math.inf
+            elif qaf in _AND_LIKE:
+                t = max(kids)
+            else:
+                t = min(kids)
+        else:
+            t = math.inf
+        memo[label] = t
+        return t
+
+    for label in list(structure.tasks) + list(structure.methods):
+        active(label)
+    return memo
+
+
+def _covers(structure: TaskStructure, target: str) -> tuple[str, ...]:
+    """The methods an NLE on ``target`` applies to (SPEC 1.3: every method below it)."""
+    if target in structure.methods:
+        return (target,)
+    return structure.methods_under(target) if target in structure.tasks else ()
+
+
+def schedule_problems(structure: TaskStructure, schedule: Any) -> list[Problem]:
+    """Every invariant ``schedule`` breaks, in a fixed order (empty when it is sound).
+
+    ``schedule`` is a :class:`taems.dtc.types.Schedule` or anything with the same
+    ``methods``, ``agents``, ``start`` and ``finish`` sequences.
+    """
+    out: list[Problem] = []
+    methods = tuple(schedule.methods)
+    agents, start, finish = tuple(schedule.agents), tuple(schedule.start), tuple(schedule.finish)
+
+    # shape
+    if not (len(methods) == len(agents) == len(start) == len(finish)):
+        return [Problem("shape", None, f"methods, agents, start and finish have lengths "
+                        f"{len(methods)}, {len(agents)}, {len(start)}, {len(finish)}")]
+    seen: set[str] = set()
+    for m, s, f in zip(methods, start, finish):
+        if m not in structure.methods:
+            out.append(Problem("shape", m, f"{m} is not a method of the structure"))
+        if m in seen:
+            out.append(Problem("shape", m, f"{m} runs twice"))
+        seen.add(m)
+        if not (math.isfinite(s) and math.isfinite(f)) or s < 0 or f < s:
+            out.append(Problem("shape", m, f"{m} runs from {_num(s)} to {_num(f)}"))
+    if out:
+        return out
+    for i in range(1, len(methods)):
+        if not _close_le(start[i - 1], start[i]):
+            out.append(Problem("shape", methods[i], f"{methods[i]} starts at {_num(start[i])} but is "
+                               f"listed after {methods[i - 1]}, which starts at {_num(start[i - 1])}"))
+    begin = dict(zip(methods, start))
+    end = dict(zip(methods, finish))
+
+    # agent, one at a time
+    for m, a in zip(methods, agents):
+        own = effective_agent(structure, m)
+        if own is not None and a != own:
+            out.append(Problem("agent", m, f"{m} belongs to agent {own} but runs on {a}"))
+    by_agent: dict[Any, list[str]] = {}
+    for m, a in zip(methods, agents):
+        by_agent.setdefault(a, []).append(m)
+    for a, ms in by_agent.items():
+        ms = sorted(ms, key=lambda x: (begin[x], end[x]))
+        for x, y in zip(ms, ms[1:]):
+            if not _close_le(end[x], begin[y]):
+                out.append(Problem("one-at-a-time", y, f"agent {a} runs {x} ({_num(begin[x])} to "
+                                   f"{_num(end[x])}) and {y} ({_num(begin[y])} to {_num(end[y])}) at once"))
+
+    # windows
+    for m in methods:
+        est, dl = structure.window(m)
+        if not _close_le(est, begin[m]):
+            out.append(Problem("window", m, f"{m} starts at {_num(begin[m])}, before its earliest "
+                               f"start time {_num(est)}"))
+        if not _close_le(end[m], dl):
+            out.append(Problem("window", m, f"{m} finishes at {_num(end[m])}, after its deadline {_num(dl)}"))
+
+    # enables and disables
+    active = activation_times(structure, end)
+    for n in structure.nles:
+        if n.kind not in ("enables", "disables"):
+            continue
+        delay = n.delay.expected() if n.delay is not None else 0.0
+        when = active.get(n.source, math.inf) + delay
+        for m in _covers(structure, n.target):
+            if m not in begin:
+                continue
+            if n.kind == "enables":
+                if math.isinf(when):
+                    out.append(Problem("enables", m, f"{m} runs, but its enabler {n.source} never "
+                                       f"becomes active (enables {n.label})"))
+                elif not _close_le(when, begin[m]):
+                    extra = f" + delay {_num(delay)}" if delay else ""
+                    out.append(Problem("enables", m, f"{m} starts at {_num(begin[m])}, before its "
+                                       f"enabler {n.source} is active at {_num(when - delay)}{extra} "
+                                       f"(enables {n.label})"))
+            elif not math.isinf(when) and not _close_le(begin[m], when):
+                out.append(Problem("disables", m, f"{m} starts at {_num(begin[m])}, after {n.source} "
+                                   f"disabled it at {_num(when)} (disables {n.label})"))
+
+    # QAF legality
+    for t in structure.tasks.values():
+        qaf = QAF_ALIASES.get(t.qaf, t.qaf)
+        kids = structure.children(t.label)
+        if qaf == "q_exactly_one":
+            used = [k for k in kids if any(m in begin for m in _covers(structure, k))]
+            if len(used) > 1:
+                culprit = next(m for m in _covers(structure, used[1]) if m in begin)
+                out.append(Problem("qaf", culprit, f"{t.label} is q_exactly_one but the schedule runs "
+                                   f"{len(used)} of its children: {', '.join(used)}"))
+        elif qaf in _SEQ:
+            previous: tuple[str, float] | None = None
+            for k in kids:
+                ms = [m for m in _covers(structure, k) if m in begin]
+                if not ms:
+                    continue
+                first = min(ms, key=lambda x: begin[x])
+                if previous is not None and not _close_le(previous[1], begin[first]):
+                    out.append(Problem("qaf", first, f"{t.label} is {qaf} but {first} (under {k}) "
+                                       f"starts at {_num(begin[first])}, before {previous[0]} "
+                                       f"finishes at {_num(previous[1])}"))
+                last = max(ms, key=lambda x: end[x])
+                previous = (k, end[last])
+    return out
+
+
+def check_schedule(structure: TaskStructure, schedule: Any) -> None:
+    """Assert that ``schedule`` is a sound schedule of ``structure``.
+
+    Raises
+    ------
+    AssertionError
+        Listing every broken invariant (see the module documentation), one a line.
+    """
+    problems = schedule_problems(structure, schedule)
+    if problems:
+        n = len(problems)
+        lines = [f"the schedule breaks {n} invariant{'s' * (n > 1)}:"]
+        lines += [f"  - {p}" for p in problems]
+        raise AssertionError("\n".join(lines))
