@@ -33,6 +33,22 @@ Examples
 
 from __future__ import annotations
 
+
+def _hypothesis_setup_hook() -> None:
+    """Make ``st.from_type(TaskStructure)`` draw from :func:`task_structures`.
+
+    Hypothesis calls this through the ``hypothesis`` entry point while it is being
+    imported, which may happen from the ``hypothesis`` import just below, before this
+    module has finished loading: so it is defined first and registers a function
+    that looks :func:`task_structures` up only when a test asks for the type.
+    """
+    from hypothesis import strategies as hst
+
+    from taems.model import TaskStructure as _TaskStructure
+
+    hst.register_type_strategy(_TaskStructure, lambda _type: globals()["task_structures"]())
+
+
 import math
 import re
 from collections.abc import Sequence
@@ -767,11 +783,3 @@ def taems_texts(
         if comments and draw(st.integers(0, 3)) == 0:
             chunks.append(draw(st.sampled_from(_COMMENTS)))
     return draw(st.sampled_from(("\n", "\n\n", "\n \n"))).join(chunks) + "\n"
-
-
-def _hypothesis_setup_hook() -> None:
-    """Make ``st.from_type(TaskStructure)`` draw from :func:`task_structures`.
-
-    Hypothesis calls this through the ``hypothesis`` entry point when it is imported.
-    """
-    st.register_type_strategy(TaskStructure, task_structures())
