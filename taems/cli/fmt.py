@@ -1,0 +1,75 @@
+"""``taems fmt [--check] [-i] [--lenient] FILE...``: write TAEMS files in canonical form.
+
+Prints the canonical text of each file to standard output (``-`` reads standard
+input); ``-i`` rewrites the files in place instead; ``--check`` writes nothing and
+exits 1 when some file is not already canonical. Comments are kept. Canonical names
+replace aliases (``q_and`` becomes ``q_min``, ``spec_uses`` becomes ``spec_consumes``).
+
+Exit codes: 0 success, 1 a file does not parse or validate (or, with ``--check``,
+would change), 2 usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import warnings
+from pathlib import Path
+
+from taems.diagnostics import TaemsWarning, render_all
+from taems.errors import TaemsError
+
+__all__ = ["add_parser", "run"]
+
+
+def add_parser(subparsers: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
+    p = subparsers.add_parser(
+        "fmt",
+        help="write TAEMS files in canonical form (comments kept)",
+        description=__doc__.split("\n\n")[1],
+    )
+    mode = p.add_mutually_exclusive_group()
+    mode.add_argument("--check", action="store_true", help="exit 1 if a file would change")
+    mode.add_argument("-i", "--in-place", action="store_true", help="rewrite the files")
+    p.add_argument("--lenient", action="store_true", help="read generator dialects (SPEC 7)")
+    p.add_argument("files", nargs="+", metavar="FILE", help="TAEMS files ('-' for stdin)")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from taems.writer import format_text
+
+    status = 0
+    for name in args.files:
+        if name == "-":
+            if args.in_place:
+                print("taems fmt: cannot rewrite standard input in place", file=sys.stderr)
+                return 2
+            text, label = sys.stdin.read(), "<stdin>"
+        else:
+            try:
+                text = Path(name).read_text(encoding="utf-8")
+            except (OSError, UnicodeDecodeError) as err:
+                print(f"taems fmt: {name}: {getattr(err, 'strerror', None) or err}", file=sys.stderr)
+                status = 1
+                continue
+            label = name
+        try:
+            with warnings.catch_warnings():
+                # Warnings are `taems check`'s business; fmt reports only what stops it.
+                warnings.simplefilter("ignore", TaemsWarning)
+                formatted = format_text(text, filename=label, lenient=args.lenient)
+        except TaemsError as err:
+            sys.stderr.write(render_all(err.diagnostics, text, filename=label))
+            status = 1
+            continue
+        if args.check:
+            if formatted != text:
+                print(f"would reformat {label}", file=sys.stderr)
+                status = 1
+        elif args.in_place:
+            if formatted != text:
+                Path(name).write_text(formatted, encoding="utf-8")
+        else:
+            sys.stdout.write(formatted)
+    return status

@@ -1,0 +1,634 @@
+"""Validation of a task structure: every problem at once, each with a stable code.
+
+:func:`check` returns every :class:`~taems.errors.Diagnostic` (errors and warnings)
+in source order; :func:`validate` returns the structure when there are no errors
+and otherwise raises one exception whose ``diagnostics`` list them all. The
+exception is the specific class (:class:`~taems.errors.UndefinedNode`,
+:class:`~taems.errors.DuplicateNode`, ...) when every error is of that class, and
+:class:`~taems.errors.ValidationError` when they are of several.
+
+The codes (:data:`CODES`; ``docs/writer.md`` explains each):
+
+====== ===================== ===============================================
+code   class                 problem
+====== ===================== ===============================================
+E201   UndefinedNode         a label used in subtasks, supertasks or a commitment names nothing
+E202   DuplicateNode         a label defined twice (a ``note`` points at the first definition)
+E203   BadDistribution       a distribution whose probabilities do not sum to 1 or are negative
+E204   CycleError            a cycle in the subtask tree
+E206   InvalidStructure      a node and its parent disagree about their link
+E207   BadDistribution       outcome densities that do not sum to 1 or are negative
+E209   CycleError            a cycle of enables (with the tree: a method enabling its own ancestor)
+E210   BadDistribution       a negative or non-finite duration or delay
+E211   UndefinedNode         an NLE's ``from`` or ``to`` names nothing
+E212   InvalidStructure      a method with no agent in a file that declares agents
+E213   InvalidStructure      a time window that cannot be met (a node's earliest start after its deadline)
+E214   InvalidStructure      a link to the wrong kind of thing (a subtask that is a resource, ...)
+E215   UndefinedNode         an agent that is not declared in a file that declares agents
+E216   InvalidStructure      an unknown QAF, NLE kind, resource model or commitment type
+W213   (warning)             a method whose shortest duration does not fit its window
+W214   (warning)             a window that is empty once intersected with its ancestors'
+W217   (warning)             more than one ``spec_evaluation_criteria`` (only the first is used)
+====== ===================== ===============================================
+
+Examples
+--------
+>>> from taems.model import Method, Outcome, Task, TaskStructure
+>>> s = TaskStructure(forms=(Task("T", subtasks=("m1", "m2")),
+...                          Method("m1", outcomes=(Outcome(density=0.5),))))
+>>> try:
+...     validate(s)
+... except ValidationError as err:
+...     for d in err.diagnostics:
+...         print(d.code, d.message)
+E201 undefined label 'm2' in subtasks of spec_task 'T'
+E207 densities of spec_method 'm1' sum to 0.5, not 1
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+
+from taems.errors import (
+    BadDistribution,
+    CycleError,
+    Diagnostic,
+    DuplicateNode,
+    InvalidStructure,
+    Span,
+    UndefinedNode,
+    ValidationError,
+)
+from taems.model.distribution import Distribution
+from taems.model.structure import (
+    NLE,
+    NLE_KINDS,
+    QAF_ALIASES,
+    QAFS,
+    Agent,
+    Commitment,
+    Criteria,
+    Form,
+    Method,
+    Resource,
+    Task,
+    TaskStructure,
+)
+
+__all__ = ["CODES", "TOLERANCE", "check", "validate"]
+
+#: How far from 1 a sum of probabilities or densities may be (SPEC 1.1).
+TOLERANCE = 1e-6
+
+#: Stable code -> (exception class, short title).
+CODES: dict[str, tuple[type[ValidationError] | None, str]] = {
+    "E201": (UndefinedNode, "undefined label"),
+    "E202": (DuplicateNode, "duplicate label"),
+    "E203": (BadDistribution, "probabilities do not sum to 1"),
+    "E204": (CycleError, "cycle in subtasks"),
+    "E206": (InvalidStructure, "parents disagree"),
+    "E207": (BadDistribution, "densities do not sum to 1"),
+    "E209": (CycleError, "cycle in enables"),
+    "E210": (BadDistribution, "negative duration"),
+    "E211": (UndefinedNode, "NLE points at nothing"),
+    "E212": (InvalidStructure, "method without an agent"),
+    "E213": (InvalidStructure, "time window cannot be met"),
+    "E214": (InvalidStructure, "link to the wrong kind of node"),
+    "E215": (UndefinedNode, "undeclared agent"),
+    "E216": (InvalidStructure, "unknown name"),
+    "W213": (None, "method cannot fit its window"),
+    "W214": (None, "empty inherited window"),
+    "W217": (None, "several evaluation criteria"),
+}
+
+_MODELS = ("per_time_unit", "duration_independent")
+_COMMITMENT_TYPES = ("do", "dont", "deadline", "earliest_start_time", "local", "nonlocal")
+# NLE kind -> (what ``from`` must be, what ``to`` must be).
+_ENDS = {
+    "limits": ("resource", "node"),
+    "consumes": ("node", "resource"),
+    "produces": ("node", "resource"),
+}
+
+
+def _what(f: Form) -> str:
+    """How a message names a form: ``spec_method 'M1'``."""
+    if isinstance(f, Task):
+        kind = "spec_task_group" if f.is_group else "spec_task"
+    elif isinstance(f, Method):
+        kind = "spec_method"
+    elif isinstance(f, NLE):
+        kind = f.written_as or f"spec_{f.kind}"
+    elif isinstance(f, Resource):
+        kind = "spec_consumable_resource" if f.consumable else "spec_non_consumable_resource"
+    elif isinstance(f, Agent):
+        kind = "spec_agent"
+    elif isinstance(f, Commitment):
+        kind = "spec_commitment"
+    elif isinstance(f, Criteria):
+        return "spec_evaluation_criteria" + (f" '{f.label}'" if f.label else "")
+    else:
+        return f"spec_{getattr(f, 'kind', '?')}"
+    return f"{kind} '{f.label}'"
+
+
+def _fmt(x: float) -> str:
+    return f"{x:.10g}"
+
+
+@dataclass
+class _Report:
+    diagnostics: list[Diagnostic]
+
+    def error(
+        self, code: str, message: str, span: Span | None, notes: Iterable[Diagnostic] = ()
+    ) -> None:
+        self.diagnostics.append(Diagnostic("error", code, message, span, tuple(notes)))
+
+    def warning(self, code: str, message: str, span: Span | None) -> None:
+        self.diagnostics.append(Diagnostic("warning", code, message, span))
+
+
+def _note(message: str, span: Span | None) -> Diagnostic:
+    return Diagnostic("note", "", message, span)
+
+
+# -- the checks -------------------------------------------------------------------------------
+def _duplicates(s: TaskStructure, r: _Report) -> None:
+    # Tasks, methods and resources share one namespace (an NLE end may be any of them).
+    spaces: dict[str, dict[str, Form]] = {"node": {}, "agent": {}, "nle": {}, "commitment": {}}
+    for f in s.forms:
+        if isinstance(f, (Task, Method, Resource)):
+            space = "node"
+        elif isinstance(f, Agent):
+            space = "agent"
+        elif isinstance(f, NLE):
+            space = "nle"
+        elif isinstance(f, Commitment):
+            space = "commitment"
+        else:
+            continue
+        seen = spaces[space]
+        first = seen.get(f.label)
+        if first is None:
+            seen[f.label] = f
+        else:
+            r.error(
+                "E202",
+                f"duplicate label '{f.label}': {_what(f)} is already defined as {_what(first)}",
+                f.span,
+                [_note(f"'{f.label}' first defined here", first.span)],
+            )
+        if isinstance(f, Method):
+            names: dict[str, object] = {}
+            for o in f.outcomes:
+                if o.name in names:
+                    r.error(
+                        "E202",
+                        f"duplicate outcome '{o.name}' in {_what(f)}",
+                        o.span or f.span,
+                        [_note(f"outcome '{o.name}' first defined here", names[o.name])],  # type: ignore[arg-type]
+                    )
+                else:
+                    names[o.name] = o.span
+    criteria = [f for f in s.forms if isinstance(f, Criteria)]
+    for extra in criteria[1:]:
+        r.warning(
+            "W217",
+            f"a second {_what(extra)}: only the first spec_evaluation_criteria is used",
+            extra.span,
+        )
+
+
+def _links(s: TaskStructure, r: _Report, nodes: dict[str, Form], resources: set[str]) -> None:
+    """Undefined labels, links to the wrong kind of thing, and parents that disagree."""
+    for f in s.forms:
+        if not isinstance(f, (Task, Method)):
+            continue
+        subtasks = f.subtasks if isinstance(f, Task) else ()
+        fields = (("subtasks", subtasks), ("supertasks", f.supertasks))
+        for name, labels in fields:
+            if not labels:
+                continue
+            for x in labels:
+                target = nodes.get(x)
+                if target is None:
+                    if x in resources:
+                        r.error("E214", f"{name} of {_what(f)} names resource '{x}'", f.span)
+                    else:
+                        r.error("E201", f"undefined label '{x}' in {name} of {_what(f)}", f.span)
+                elif name == "supertasks" and isinstance(target, Method):
+                    r.error(
+                        "E214", f"supertasks of {_what(f)} names {_what(target)}, which has no subtasks",
+                        f.span,
+                    )
+                elif x == f.label:
+                    r.error("E204", f"{_what(f)} names itself in its {name}", f.span)
+    # Disagreement: a node names its supertasks, and a task that lists it as a subtask
+    # is not among them, or one of them lists other subtasks but not it. One report
+    # per node, whatever the number of conflicting parents.
+    listed_by: dict[str, list[Task]] = {}
+    for f in s.forms:
+        if isinstance(f, Task):
+            for c in f.subtasks:
+                listed_by.setdefault(c, []).append(f)
+    for f in s.forms:
+        if not isinstance(f, (Task, Method)) or not f.supertasks:
+            continue
+        extra = [t for t in listed_by.get(f.label, ()) if t.label not in f.supertasks]
+        silent = [
+            p
+            for p in (nodes.get(x) for x in f.supertasks)
+            if isinstance(p, Task) and p.subtasks and f.label not in p.subtasks
+        ]
+        if not (extra or silent):
+            continue
+        parts = [f"{_what(t)} lists it as a subtask" for t in extra]
+        parts += [f"{_what(t)} does not list it in its subtasks" for t in silent]
+        r.error(
+            "E206",
+            f"the parents of {_what(f)} disagree: it names supertasks "
+            f"{' '.join(f.supertasks)}, but {' and '.join(parts)}",
+            f.span,
+            [_note(f"{_what(t)} defined here", t.span) for t in extra + silent],
+        )
+
+
+def _nle_ends(
+    s: TaskStructure, r: _Report, nodes: dict[str, Form], resources: set[str]
+) -> None:
+    for n in s.nles:
+        if n.kind not in NLE_KINDS:
+            r.error("E216", f"unknown NLE kind '{n.kind}' in {_what(n)}", n.span)
+            continue
+        want = _ENDS.get(n.kind, ("node", "node"))
+        for end, x, kind in (("from", n.source, want[0]), ("to", n.target, want[1])):
+            is_node, is_resource = x in nodes, x in resources
+            if not (is_node or is_resource):
+                r.error("E211", f"{_what(n)}: '{end} {x}' names nothing", n.span)
+            elif kind == "node" and not is_node:
+                r.error("E214", f"{_what(n)}: '{end} {x}' is a resource, not a task or method", n.span)
+            elif kind == "resource" and not is_resource:
+                r.error("E214", f"{_what(n)}: '{end} {x}' is not a resource", n.span)
+        if n.model is not None and n.model not in _MODELS:
+            r.error(
+                "E216",
+                f"{_what(n)}: unknown model '{n.model}' (expected {' or '.join(_MODELS)})",
+                n.span,
+            )
+
+
+def _names(s: TaskStructure, r: _Report, nodes: dict[str, Form]) -> None:
+    """QAF names, commitment types and commitment links."""
+    for f in s.forms:
+        if isinstance(f, Task) and f.qaf not in QAFS and f.qaf not in QAF_ALIASES:
+            r.error("E216", f"unknown QAF '{f.qaf}' in {_what(f)}", f.span)
+        elif isinstance(f, Commitment):
+            if f.type not in _COMMITMENT_TYPES:
+                r.error("E216", f"unknown commitment type '{f.type}' in {_what(f)}", f.span)
+            if f.task is not None and f.task not in nodes:
+                r.error("E201", f"undefined label '{f.task}' in task of {_what(f)}", f.span)
+
+
+def _agents(s: TaskStructure, r: _Report, nodes: dict[str, Form]) -> None:
+    """In a file that declares agents, every method has one (its own or an ancestor's),
+    and every agent named is declared. A file without ``spec_agent`` forms (the UMass
+    dialect, a generator's output) needs neither."""
+    declared = {f.label for f in s.forms if isinstance(f, Agent)}
+    if not declared:
+        return
+    for f in s.forms:
+        names: list[tuple[str, str | None]] = []
+        if isinstance(f, (Task, Method, NLE, Resource)):
+            names.append(("agent", f.agent))
+        elif isinstance(f, Commitment):
+            names += [("from_agent", f.from_agent), ("to_agent", f.to_agent)]
+        for field_name, a in names:
+            if a is not None and a not in declared:
+                r.error(
+                    "E215",
+                    f"{field_name} '{a}' of {_what(f)} is not declared by a spec_agent",
+                    f.span,
+                )
+
+    def has_agent(label: str) -> bool:
+        # Up the tree, iteratively; with several parents any one with an agent will do.
+        stack, seen = [label], set()
+        while stack:
+            cur = stack.pop()
+            if cur not in seen:
+                seen.add(cur)
+                node = nodes.get(cur)
+                if node is not None and node.agent:  # type: ignore[union-attr]
+                    return True
+                stack.extend(s.parents(cur))
+        return False
+
+    for label, m in nodes.items():
+        if isinstance(m, Method) and not has_agent(label):
+            r.error(
+                "E212",
+                f"{_what(m)} has no agent, but the file declares agents "
+                f"({', '.join(sorted(declared))})",
+                m.span,
+            )
+
+
+def _check_distribution(
+    r: _Report, d: Distribution, where: str, span: Span | None, nonnegative: bool
+) -> None:
+    if not (bool(((d.values == d.values) & (abs(d.values) != math.inf)).all())):
+        r.error("E210" if nonnegative else "E203", f"{where} has a value that is not a finite number", span)
+        return
+    if (d.probs < 0).any() or not bool((abs(d.probs) != math.inf).all()):
+        r.error("E203", f"{where} has a negative probability", span)
+    elif abs(d.total() - 1.0) > TOLERANCE:
+        r.error("E203", f"{where} sums to {_fmt(d.total())}, not 1", span)
+    if nonnegative and d.min_value() < 0:
+        r.error("E210", f"{where} has a negative value {_fmt(d.min_value())}", span)
+
+
+def _distributions(s: TaskStructure, r: _Report) -> None:
+    for f in s.forms:
+        if isinstance(f, Method):
+            total = 0.0
+            for o in f.outcomes:
+                span = o.span or f.span
+                if o.density < 0 or not math.isfinite(o.density):
+                    r.error("E207", f"outcome '{o.name}' of {_what(f)} has density {_fmt(o.density)}", span)
+                total += o.density
+                for name, d, nonneg in (
+                    ("quality_distribution", o.quality, False),
+                    ("duration_distribution", o.duration, True),
+                    ("cost_distribution", o.cost, False),
+                ):
+                    _check_distribution(r, d, f"{name} of outcome '{o.name}' of {_what(f)}", span, nonneg)
+            if math.isfinite(total) and abs(total - 1.0) > TOLERANCE:
+                r.error("E207", f"densities of {_what(f)} sum to {_fmt(total)}, not 1", f.span)
+        elif isinstance(f, NLE):
+            for name in ("delay", "quality_power", "duration_power", "cost_power", "amount"):
+                d = getattr(f, name)
+                if d is not None:
+                    field_name = f.kind if name == "amount" else name
+                    _check_distribution(r, d, f"{field_name} of {_what(f)}", f.span, name == "delay")
+
+
+# -- graphs -----------------------------------------------------------------------------------------
+def _strongly_connected(graph: dict[str, list[str]]) -> Iterator[list[str]]:
+    """Tarjan's algorithm, iteratively (deep trees must not hit the recursion limit).
+    Yields the components with a cycle: several nodes, or one with a self loop."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    on_stack: set[str] = set()
+    stack: list[str] = []
+    counter = 0
+    for root in graph:
+        if root in index:
+            continue
+        work = [(root, iter(graph.get(root, ())))]
+        index[root] = low[root] = counter
+        counter += 1
+        stack.append(root)
+        on_stack.add(root)
+        while work:
+            v, it = work[-1]
+            for w in it:
+                if w not in index:
+                    index[w] = low[w] = counter
+                    counter += 1
+                    stack.append(w)
+                    on_stack.add(w)
+                    work.append((w, iter(graph.get(w, ()))))
+                    break
+                if w in on_stack:
+                    low[v] = min(low[v], index[w])
+            else:
+                work.pop()
+                if work:
+                    low[work[-1][0]] = min(low[work[-1][0]], low[v])
+                if low[v] == index[v]:
+                    comp = []
+                    while True:
+                        w = stack.pop()
+                        on_stack.discard(w)
+                        comp.append(w)
+                        if w == v:
+                            break
+                    if len(comp) > 1 or v in graph.get(v, ()):
+                        yield comp
+
+
+def _cycle_in(component: list[str], graph: dict[str, list[str]]) -> list[str]:
+    """One cycle through the component's first node (in definition order), by BFS."""
+    members = set(component)
+    start = component[0]
+    prev: dict[str, str] = {}
+    frontier = [start]
+    while frontier:
+        nxt = []
+        for v in frontier:
+            for w in graph.get(v, ()):
+                if w not in members:
+                    continue
+                if w == start:
+                    path = [v]
+                    while path[-1] != start:
+                        path.append(prev[path[-1]])
+                    return [start, *reversed(path[:-1]), start] if v != start else [start, start]
+                if w not in prev:
+                    prev[w] = v
+                    nxt.append(w)
+        frontier = nxt
+    return [start, start]  # pragma: no cover - a component always holds a cycle
+
+
+def _order(labels: Iterable[str], position: dict[str, int]) -> list[str]:
+    return sorted(labels, key=lambda x: position.get(x, len(position)))
+
+
+def _cycles(
+    s: TaskStructure, r: _Report, nodes: dict[str, Form], position: dict[str, int]
+) -> bool:
+    """Subtask cycles, then enables cycles; True when the tree itself is acyclic."""
+    tree = {label: [c for c in s.children(label) if c in nodes] for label in nodes}
+    tree_ok = True
+    for comp in _strongly_connected(tree):
+        comp = _order(comp, position)
+        if len(comp) == 1:
+            continue  # a node naming itself is reported by _links
+        tree_ok = False
+        cycle = _cycle_in(comp, tree)
+        r.error(
+            "E204",
+            f"cycle in subtasks: {' -> '.join(cycle)}",
+            nodes[cycle[0]].span,
+            [_note(f"'{x}' defined here", nodes[x].span) for x in dict.fromkeys(cycle[1:-1])],
+        )
+    if not tree_ok:
+        return False
+    # An enables edge s -> t means "t and everything below it wait for s"; with the
+    # tree's parent -> child edges, any cycle is a deadlock (a method that waits, through
+    # enables and the tree, for itself).
+    graph = {label: list(kids) for label, kids in tree.items()}
+    enables: dict[tuple[str, str], NLE] = {}
+    for n in s.nles:
+        if n.kind == "enables" and n.source in nodes and n.target in nodes:
+            graph[n.source].append(n.target)
+            enables.setdefault((n.source, n.target), n)
+    if not enables:
+        return True
+    for comp in _strongly_connected(graph):
+        comp = _order(comp, position)
+        # Start the cycle at an enables source so the message reads as a chain of enables.
+        sources = [a for (a, b) in enables if a in comp and b in comp]
+        comp = _order(dict.fromkeys(sources + comp), position)
+        comp.sort(key=lambda x: x not in sources)
+        cycle = _cycle_in(comp, graph)
+        links = [enables[(a, b)] for a, b in zip(cycle, cycle[1:]) if (a, b) in enables]
+        hops = []
+        for a, b in zip(cycle, cycle[1:]):
+            hops.append(f"{a} enables {b}" if (a, b) in enables else f"{a} has subtask {b}")
+        first = links[0] if links else nodes[cycle[0]]
+        r.error(
+            "E209",
+            f"cycle in enables: {', '.join(hops)}",
+            first.span,
+            [_note(f"{_what(n)} defined here", n.span) for n in links[1:]],
+        )
+    return True
+
+
+def _windows(s: TaskStructure, r: _Report, nodes: dict[str, Form]) -> None:
+    """Windows that cannot be met: a node's own ``earliest_start_time`` after its own
+    ``deadline`` (an error), or a window that is empty only once intersected along
+    its paths from the root (a warning, at the node where it becomes empty and not
+    at every node below)."""
+    # (earliest start, who set it), (deadline, who set it), computed top-down.
+    window: dict[str, tuple[tuple[float, str | None], tuple[float, str | None]]] = {}
+
+    def own(label: str) -> tuple[tuple[float, str | None], tuple[float, str | None]]:
+        n = nodes[label]
+        est = (n.earliest_start_time, label) if n.earliest_start_time is not None else (-math.inf, None)  # type: ignore[union-attr]
+        dl = (n.deadline, label) if n.deadline is not None else (math.inf, None)  # type: ignore[union-attr]
+        return est, dl  # type: ignore[return-value]
+
+    parents = {label: [p for p in s.parents(label) if p in nodes] for label in nodes}
+    for start in nodes:
+        stack = [start]
+        while stack:
+            cur = stack[-1]
+            if cur in window:
+                stack.pop()
+                continue
+            todo = [p for p in parents[cur] if p not in window]
+            if todo:
+                stack.extend(todo)
+                continue
+            stack.pop()
+            est, dl = own(cur)
+            for p in parents[cur]:
+                pest, pdl = window[p]
+                est, dl = max(est, pest, key=lambda x: x[0]), min(dl, pdl, key=lambda x: x[0])
+            window[cur] = (est, dl)
+    for label, ((est, est_by), (dl, dl_by)) in window.items():
+        node = nodes[label]
+        if est > dl:
+            if est_by == dl_by == label:
+                # The node's own window is empty: nothing can ever meet it.
+                r.error(
+                    "E213",
+                    f"the time window of {_what(node)} cannot be met: earliest_start_time "
+                    f"{_fmt(est)} is after its deadline {_fmt(dl)}",
+                    node.span,
+                )
+            elif all(window[p][0][0] <= window[p][1][0] for p in parents[label]):
+                # Empty only with what it inherits: real files do this (the C-TAEMS
+                # cookbook puts a [0, 26] task under a [36, 62] window), so the subtree
+                # simply cannot earn quality; a warning, once, where it becomes empty.
+                by_est = "" if est_by == label else f" (from '{est_by}')"
+                by_dl = "" if dl_by == label else f" (from '{dl_by}')"
+                r.warning(
+                    "W214",
+                    f"the time window of {_what(node)} is empty along its path from the "
+                    f"root: earliest_start_time {_fmt(est)}{by_est} is after deadline "
+                    f"{_fmt(dl)}{by_dl}, so nothing below it can earn quality",
+                    node.span,
+                )
+        elif isinstance(node, Method) and math.isfinite(dl):
+            shortest = min(
+                (o.duration.min_value() for o in node.outcomes if o.density > 0), default=0.0
+            )
+            start = max(est, 0.0)
+            if start + shortest > dl:
+                r.warning(
+                    "W213",
+                    f"{_what(node)} cannot finish by its deadline {_fmt(dl)}: it starts at "
+                    f"{_fmt(start)} at the earliest and takes at least {_fmt(shortest)}",
+                    node.span,
+                )
+
+
+# -- entry points -------------------------------------------------------------------------------
+def check(structure: TaskStructure) -> list[Diagnostic]:
+    """Every problem of ``structure``, errors and warnings, in source order.
+
+    Parameters
+    ----------
+    structure : TaskStructure
+        A structure read from text or built in code.
+
+    Returns
+    -------
+    list of Diagnostic
+        Sorted by position (diagnostics without a span keep definition order, last).
+    """
+    r = _Report([])
+    nodes: dict[str, Form] = {}
+    position: dict[str, int] = {}
+    for i, f in enumerate(structure.forms):
+        if isinstance(f, (Task, Method)):
+            nodes.setdefault(f.label, f)
+            position.setdefault(f.label, i)
+    resources = {f.label for f in structure.forms if isinstance(f, Resource)}
+    _duplicates(structure, r)
+    _links(structure, r, nodes, resources)
+    _nle_ends(structure, r, nodes, resources)
+    _names(structure, r, nodes)
+    _distributions(structure, r)
+    tree_ok = _cycles(structure, r, nodes, position)
+    _agents(structure, r, nodes)
+    if tree_ok:
+        _windows(structure, r, nodes)
+    order = {id(d): i for i, d in enumerate(r.diagnostics)}
+    return sorted(
+        r.diagnostics,
+        key=lambda d: (d.span is None, d.span.line if d.span else 0, d.span.col if d.span else 0, order[id(d)]),
+    )
+
+
+def validate(structure: TaskStructure) -> TaskStructure:
+    """Return ``structure`` if it has no errors (warnings allowed); raise otherwise.
+
+    Raises
+    ------
+    ValidationError
+        Or its subclass shared by every error found (:class:`~taems.errors.UndefinedNode`,
+        :class:`~taems.errors.DuplicateNode`, :class:`~taems.errors.BadDistribution`,
+        :class:`~taems.errors.CycleError`, :class:`~taems.errors.InvalidStructure`).
+        ``diagnostics`` holds every error and warning, in source order.
+    """
+    diagnostics = check(structure)
+    errors = [d for d in diagnostics if d.severity == "error"]
+    if not errors:
+        return structure
+    classes = {CODES[d.code][0] for d in errors}
+    first = errors[0]
+    if len(classes) == 1:
+        cls, code = classes.pop() or ValidationError, first.code
+    else:
+        cls, code = ValidationError, ValidationError.default_code
+    more = len(errors) - 1
+    message = first.message + (f" (and {more} more problem{'s' * (more > 1)})" if more else "")
+    raise cls(message, span=first.span, code=code, diagnostics=diagnostics)
