@@ -111,7 +111,7 @@ class GmlMap:
         area_ids = set(self.buildings) | set(self.roads)
         shared: dict[frozenset[int], list[tuple[int, int | None]]] = {}
         for face in self.faces:
-            where = f"{face.kind} {face.id}"
+            where = f"rcr:{face.kind} {face.id}"
             if len(face.edges) < 3:
                 problems.append(f"{where}: a face needs at least 3 edges, has {len(face.edges)}")
                 continue
@@ -149,12 +149,12 @@ class GmlMap:
                 back = [n for f, n in sides if f == neighbour]
                 if not back:
                     problems.append(
-                        f"{self.face(face_id).kind} {face_id}: passable edge into {neighbour} "
+                        f"rcr:{self.face(face_id).kind} {face_id}: passable edge into {neighbour} "
                         f"is not an edge of {neighbour}"
                     )
                 elif face_id not in back:
                     problems.append(
-                        f"{self.face(face_id).kind} {face_id}: passable edge into {neighbour}, "
+                        f"rcr:{self.face(face_id).kind} {face_id}: passable edge into {neighbour}, "
                         f"but {neighbour} does not name {face_id} on that edge"
                     )
         return problems
