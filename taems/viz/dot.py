@@ -64,6 +64,12 @@ ANNOTATION_CLASS = "taems-annotation"
 #: reads better as a column than as a strip thousands of points wide.
 _AUTO_LR_METHODS = 12
 
+#: Above this many relations edge labels are left out: the colours and the legend
+#: tell the kinds apart, and the SVG tooltip of each edge still names it.
+_AUTO_NLE_LABELS = 12
+#: With ``distributions=True``, supports up to this size are listed in full.
+_MAX_SHOWN_POINTS = 4
+
 _FONT = "Helvetica"
 _TEXT = "#202020"
 _GREY_FILL = "#f2f2f2"
@@ -100,9 +106,22 @@ def _label(lines: Iterable[str]) -> str:
     return f"<{body}>"
 
 
-def _qdc(m: Method) -> str:
+def _qdc_lines(m: Method, distributions: bool) -> list[str]:
+    """``Q 14  D 5  C 0`` (expected values), or with ``distributions`` one line per
+    dimension listing a small support: ``Q 10 (80%), 30 (20%)``."""
     q, d, c = m.expected_quality(), m.expected_duration(), m.expected_cost()
-    return f"Q {fmt_number(q)}  D {fmt_number(d)}  C {fmt_number(c)}"
+    if not distributions:
+        return [f"Q {fmt_number(q)}  D {fmt_number(d)}  C {fmt_number(c)}"]
+    out = []
+    for letter, dist in (("Q", m.quality()), ("D", m.duration()), ("C", m.cost())):
+        if dist.is_point():
+            out.append(f"{letter} {fmt_number(dist.min_value())}")
+        elif len(dist) <= _MAX_SHOWN_POINTS:
+            out.append(f"{letter} " + ", ".join(f"{fmt_number(v)} ({fmt_number(100 * p)}%)"
+                                                 for v, p in dist.pairs()))
+        else:
+            out.append(f"{letter} mean {fmt_number(dist.expected())}, {len(dist)} values")
+    return out
 
 
 def _dist_text(name: str, m: Method) -> str:
@@ -135,6 +154,8 @@ def to_dot(
     rankdir: str | None = None,
     agent_colors: Mapping[str, str] | None = None,
     title: str | None = None,
+    distributions: bool = False,
+    nle_labels: bool | None = None,
 ) -> str:
     """The Graphviz DOT source of ``structure``.
 
@@ -155,6 +176,12 @@ def to_dot(
         ``#rrggbb`` fills by agent label, overriding the palette.
     title : str, optional
         A caption above the picture (a schedule adds its Q/D/C/goodness line).
+    distributions : bool
+        Show each method's quality, duration and cost distributions (small ones in
+        full) instead of their expected values.
+    nle_labels : bool, optional
+        Write each NLE's kind on its edge; None does so up to 12 relations (past
+        that, colour, line style and the legend tell the kinds apart).
 
     Returns
     -------
@@ -246,6 +273,8 @@ def to_dot(
         if t.agent:
             lines.append(_html(f"agent {t.agent}"))
         attrs = {
+            # children in subtask order, whatever the NLEs would prefer
+            "ordering": "out",
             "class": "taems-task",
             "fillcolor": _TASK_FILL,
             "id": f"task-{t.label}",
@@ -262,10 +291,11 @@ def to_dot(
                 attrs.update(color=_GREY_LINE, fontcolor=_GREY_TEXT)
         out.append(f"  {quote(t.label)} {_attrs(attrs)};")
 
+    method_lines: dict[str, str] = {}
     for m in methods:
         fill = colours.get(m.agent, NO_AGENT_COLOUR) if m.agent else NO_AGENT_COLOUR
         head = _html(m.label)
-        lines = [head, _html(_qdc(m))]
+        lines = [head, *map(_html, _qdc_lines(m, distributions))]
         window = fmt_window(m.earliest_start_time, m.deadline)
         if window:
             lines.append(_html(window))
@@ -293,7 +323,26 @@ def to_dot(
                     style="rounded,filled,dashed",
                 )
         attrs["label"] = _label(lines)
-        out.append(f"  {quote(m.label)} {_attrs(attrs)};")
+        method_lines[m.label] = f"{quote(m.label)} {_attrs(attrs)};"
+    # a task's methods in a light box of their own: siblings stay together and in
+    # order even when NLEs pull them elsewhere
+    placed: set[str] = set()
+    for t in tasks:
+        group = [c for c in structure.children(t.label) if c in method_lines and c not in placed]
+        if len(group) < 2:
+            continue
+        placed.update(group)
+        out.append(f"  subgraph {quote('cluster_' + t.label)} {{")
+        out.append("    graph " + _attrs({"class": "taems-group", "color": "#e6e6e6", "fillcolor": "#f9f9f9",
+                                           "label": "", "margin": "6", "style": "filled,rounded"}) + ";")
+        out.extend(f"    {method_lines[c]}" for c in group)
+        # keep them in subtask order: invisible same-rank edges (which no engine
+        # draws or writes to SVG) order a rank left to right, or bottom to top in LR
+        chain = group if direction in ("TB", "BT") else group[::-1]
+        out.append("    { rank=\"same\"; " + " -> ".join(quote(c) for c in chain)
+                   + ' [style="invis"]; }')
+        out.append("  }")
+    out.extend(f"  {line}" for label, line in method_lines.items() if label not in placed)
 
     for r in resources:
         lines = [_html(r.label), "consumable" if r.consumable else "non-consumable",
@@ -326,16 +375,20 @@ def to_dot(
             out.append(f"  {quote(parent)} -> {quote(child)} {_attrs(attrs)};")
 
     resource_labels = {r.label for r in resources}
+    show_nle_labels = nle_labels if nle_labels is not None else len(nles) <= _AUTO_NLE_LABELS
     for n in nles:
         if n.source not in labels or n.target not in labels:
             continue
         attrs = _nle_attrs(n)
+        if not show_nle_labels:
+            del attrs["label"]
         if n.source in resource_labels or n.target in resource_labels:
             # a resource relation may rank the resource past its methods; one from
             # the resource (limits) is written reversed so the resource stays below
             del attrs["constraint"]
             if n.source in resource_labels:
                 attrs["dir"] = "back"
+                attrs["arrowtail"] = attrs.pop("arrowhead")
                 out.append(f"  {quote(n.target)} -> {quote(n.source)} {_attrs(attrs)};")
                 continue
         out.append(f"  {quote(n.source)} -> {quote(n.target)} {_attrs(attrs)};")
@@ -357,7 +410,9 @@ def _nle_attrs(n: NLE) -> dict[str, str]:
         "constraint": "false",
         "fontcolor": colour,
         "id": f"nle-{n.label}",
-        "label": n.kind,
+        # on a white patch, so the kind stays legible where it crosses other lines
+        "label": f'<<table border="0" cellborder="0" cellpadding="1" cellspacing="0" '
+        f'bgcolor="#ffffff"><tr><td>{n.kind}</td></tr></table>>',
         "penwidth": "1.6",
         "style": style.line if style else "solid",
     }

@@ -1,0 +1,108 @@
+"""``taems render FILE -o OUT.svg|.png|.dot [--schedule] [--agent A]``: draw a file.
+
+The output format comes from the suffix of ``OUT`` (or ``--format``); ``-o -``
+writes to standard output. ``.dot`` needs no Graphviz; SVG and PNG run the engine
+:func:`taems.viz.available_renderer` finds. ``--schedule`` runs the DTC scheduler
+and highlights the best schedule; ``--gantt`` draws that schedule as an SVG Gantt
+chart instead; ``--agent A`` draws only what agent ``A`` does and what it depends on.
+
+Exit status: 0 success; 1 when the file has errors, no schedule exists or no
+Graphviz engine is installed (one line on standard error); 2 on a usage error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+__all__ = ["add_parser", "run"]
+
+_FORMATS = ("svg", "png", "dot")
+
+
+def add_parser(subparsers: Any) -> argparse.ArgumentParser:
+    p = subparsers.add_parser(
+        "render",
+        help="draw a TAEMS file as SVG, PNG or Graphviz DOT",
+        description="Draw a TAEMS file. The format follows the output's suffix (.svg, .png,"
+        " .dot) unless --format says otherwise. DOT output needs no Graphviz.",
+    )
+    p.add_argument("file", metavar="FILE", help="the TAEMS file to draw")
+    p.add_argument("-o", "--output", required=True, metavar="OUT",
+                   help="where to write the picture (- for standard output)")
+    p.add_argument("--format", choices=_FORMATS, help="output format (default: from OUT's suffix)")
+    p.add_argument("--schedule", action="store_true",
+                   help="schedule the structure with DTC and highlight the best schedule")
+    p.add_argument("--gantt", action="store_true",
+                   help="draw the best schedule as an SVG Gantt chart (implies --schedule)")
+    p.add_argument("--agent", metavar="A", help="draw only agent A's part (and schedule for A)")
+    p.add_argument("--engine", default="dot", help="Graphviz layout engine (default dot)")
+    p.add_argument("--lenient", action="store_true",
+                   help="read a generator's non-standard keys (see taems check --lenient)")
+    p.set_defaults(func=run)
+    return p
+
+
+def _fail(message: str) -> int:
+    sys.stderr.write(f"taems render: {message}\n")
+    return 1
+
+
+def run(args: argparse.Namespace) -> int:
+    from taems.diagnostics import render_all
+    from taems.errors import GraphvizNotFound, NoFeasibleSchedule, TaemsError
+    from taems.grammar.reader import parse, read_text
+    from taems.viz import RenderError, gantt, render, to_dot
+
+    fmt = args.format or Path(args.output).suffix.lstrip(".").lower()
+    if fmt not in _FORMATS:
+        return _fail(f"cannot tell the format of {args.output!r}: use a .svg, .png or .dot name, or --format")
+    if args.gantt and fmt != "svg":
+        return _fail("a Gantt chart is SVG only: write it to a .svg file")
+    try:
+        text, _ = read_text(args.file)
+    except TaemsError as err:
+        return _fail(f"{args.file}: {err.message}")
+    structure, diagnostics = parse(text, filename=args.file, lenient=args.lenient)
+    if structure is None:
+        sys.stderr.write(render_all([d for d in diagnostics if d.severity == "error"], text,
+                                    filename=args.file))
+        return 1
+    if args.agent is not None and args.agent not in structure.agents:
+        known = ", ".join(structure.agents) or "none"
+        return _fail(f"{args.file} has no agent {args.agent!r} (agents: {known})")
+
+    best = None
+    if args.schedule or args.gantt:
+        from taems.dtc import schedule
+
+        try:
+            found = schedule(structure, agent=args.agent)
+        except NoFeasibleSchedule as err:
+            return _fail(f"{args.file}: no schedule: {err.message}")
+        if not found:
+            return _fail(f"{args.file}: the scheduler found no schedule")
+        best = found[0]
+
+    try:
+        if args.gantt:
+            data = gantt(best, structure, title=Path(args.file).name).encode("utf-8")  # type: ignore[arg-type]
+        elif fmt == "dot":
+            data = to_dot(structure, schedule=best, agent=args.agent).encode("utf-8")
+        else:
+            data = render(structure, format=fmt, schedule=best, engine=args.engine, agent=args.agent)
+    except GraphvizNotFound as err:
+        return _fail(str(err))
+    except RenderError as err:
+        return _fail(str(err))
+    if args.output == "-":
+        sys.stdout.buffer.write(data)
+        sys.stdout.flush()
+    else:
+        try:
+            Path(args.output).write_bytes(data)
+        except OSError as err:
+            return _fail(f"cannot write {args.output}: {err.strerror or err}")
+    return 0
