@@ -1,0 +1,191 @@
+"""Rendering through a real engine, engine resolution, the no-binary path, the CLI."""
+
+from __future__ import annotations
+
+import importlib
+import os
+import stat
+from pathlib import Path
+
+import pytest
+
+import taems
+from taems.cli import main
+from taems.errors import GraphvizNotFound
+from taems.viz import RenderError, available_renderer, render, to_dot
+
+from tests.conftest import CORPUS, EXAMPLES
+from tests.viz.conftest import DOT_DATA, svg_groups
+from tests.viz.test_dot import choice_schedule
+
+render_module = importlib.import_module("taems.viz.render")
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+COOKBOOK = CORPUS / "GottBott__AISim/trunk/runFiles/cookbook.ctaems"
+
+
+def _inputs() -> list[Path]:
+    files = sorted(EXAMPLES.glob("*.taems")) + sorted(DOT_DATA.glob("*.taems"))
+    return files + ([COOKBOOK] if COOKBOOK.exists() else [])
+
+
+def _expected_counts(s: taems.TaskStructure) -> tuple[set[str], int]:
+    nodes = set(s.tasks) | set(s.methods) | set(s.resources)
+    relations = sum(len(s.children(t)) for t in s.tasks) + len(s.nles)
+    return nodes, relations
+
+
+@pytest.mark.parametrize("path", _inputs(), ids=lambda p: p.name)
+def test_svg_has_one_node_per_taems_node_and_one_edge_per_relation(path: Path, renderer: str) -> None:
+    s = taems.load(path)
+    svg = render(s, format="svg", renderer=renderer)
+    nodes, edges = svg_groups(svg)
+    want_nodes, want_relations = _expected_counts(s)
+    titles = [g.findtext("{http://www.w3.org/2000/svg}title") for g in nodes]
+    assert sorted(titles) == sorted(want_nodes)
+    assert len(edges) == want_relations
+
+
+def test_png_is_a_png(renderer: str) -> None:
+    data = render(taems.load(DOT_DATA / "enables_chain.taems"), format="png", renderer=renderer)
+    assert data.startswith(PNG_MAGIC)
+
+
+def test_graphviz_pure_renders_svg_and_png(graphviz_pure: str) -> None:
+    s = taems.load(DOT_DATA / "every_relation.taems")
+    svg = render(s, renderer=graphviz_pure)
+    nodes, edges = svg_groups(svg)
+    assert (len(nodes), len(edges)) == (len(_expected_counts(s)[0]), _expected_counts(s)[1])
+    assert render(s, format="png", renderer=graphviz_pure).startswith(PNG_MAGIC)
+
+
+def test_scheduled_svg_tells_the_chosen_method_apart(renderer: str) -> None:
+    s = taems.load(DOT_DATA / "choice.taems")
+    nodes, _ = svg_groups(render(s, schedule=choice_schedule(), renderer=renderer))
+    chosen = [g for g in nodes if "taems-scheduled" in (g.get("class") or "")]
+    assert [g.findtext("{http://www.w3.org/2000/svg}title") for g in chosen] == ["Option-2"]
+
+
+def test_render_takes_dot_text_as_is(renderer: str) -> None:
+    svg = render('digraph { a -> b }', renderer=renderer)
+    assert b"<svg" in svg
+    with pytest.raises(TypeError):
+        render("digraph { a }", schedule=choice_schedule())
+
+
+def test_a_bad_dot_is_a_render_error(renderer: str) -> None:
+    with pytest.raises(RenderError):
+        render("digraph { a -> }", renderer=renderer)
+
+
+def test_unknown_format_is_refused() -> None:
+    with pytest.raises(ValueError, match="svg, png"):
+        render("digraph { a }", format="pdf")
+
+
+# -- resolution ---------------------------------------------------------------------------------
+def _fake_engine(folder: Path, name: str) -> Path:
+    exe = folder / name
+    exe.write_text("#!/bin/sh\ncat >/dev/null\necho '<svg/>'\n")
+    exe.chmod(exe.stat().st_mode | stat.S_IXUSR)
+    return exe
+
+
+def test_resolution_order(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    bin_dir, scripts = tmp_path / "bin", tmp_path / "scripts"
+    bin_dir.mkdir()
+    scripts.mkdir()
+    monkeypatch.delenv("TAEMS_DOT", raising=False)
+    monkeypatch.setenv("PATH", str(bin_dir))
+    monkeypatch.setattr(render_module.sysconfig, "get_path", lambda name: str(scripts))
+    assert available_renderer() is None
+    pure_in_scripts = _fake_engine(scripts, "graphviz-pure")
+    assert available_renderer() == str(pure_in_scripts)  # the venv's scripts dir, PATH empty
+    pure_on_path = _fake_engine(bin_dir, "graphviz-pure")
+    assert available_renderer() == str(pure_on_path)
+    dot = _fake_engine(bin_dir, "dot")
+    assert available_renderer() == str(dot)  # a system dot wins over the wheel
+    chosen = _fake_engine(tmp_path, "my-dot")
+    monkeypatch.setenv("TAEMS_DOT", str(chosen))
+    assert available_renderer() == str(chosen)  # the override wins over everything
+    assert render("digraph { a }") == b"<svg/>\n"
+    monkeypatch.setenv("TAEMS_DOT", str(tmp_path / "missing"))
+    assert available_renderer() is None
+    with pytest.raises(GraphvizNotFound, match="TAEMS_DOT"):
+        render("digraph { a }")
+
+
+@pytest.fixture
+def no_engine(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("TAEMS_DOT", raising=False)
+    monkeypatch.setattr(render_module, "available_renderer", lambda: None)
+
+
+def test_without_an_engine_render_names_both_fixes(no_engine: None) -> None:
+    s = taems.load(DOT_DATA / "choice.taems")
+    with pytest.raises(GraphvizNotFound) as info:
+        render(s)
+    message = str(info.value)
+    assert 'pip install "taems[render]"' in message
+    assert "apt-get install graphviz" in message
+    assert isinstance(info.value, RuntimeError) and isinstance(info.value, taems.TaemsError)
+    assert to_dot(s).startswith('digraph "taems" {')  # DOT output still works
+
+
+# -- the command line ---------------------------------------------------------------------------
+def test_cli_writes_svg_png_and_dot(tmp_path: Path, renderer: str, capsys: pytest.CaptureFixture[str]) -> None:
+    src = str(DOT_DATA / "every_relation.taems")
+    for suffix in ("svg", "png", "dot"):
+        out = tmp_path / f"picture.{suffix}"
+        assert main(["render", src, "-o", str(out)]) == 0
+        data = out.read_bytes()
+        assert {"svg": b"<svg", "png": PNG_MAGIC, "dot": b"digraph"}[suffix] in data[:400]
+    out = tmp_path / "mine.svg"
+    assert main(["render", src, "-o", str(out), "--agent", "X"]) == 0
+    nodes, _ = svg_groups(out.read_bytes())
+    assert len(nodes) == 9
+    assert capsys.readouterr().err == ""
+
+
+def test_cli_without_an_engine_fails_in_one_line_but_dot_works(
+    tmp_path: Path, no_engine: None, capsys: pytest.CaptureFixture[str]
+) -> None:
+    src = str(DOT_DATA / "choice.taems")
+    assert main(["render", src, "-o", str(tmp_path / "x.svg")]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "taems[render]" in err and "apt-get install graphviz" in err
+    assert not (tmp_path / "x.svg").exists()
+    assert main(["render", src, "-o", str(tmp_path / "x.dot")]) == 0
+    assert (tmp_path / "x.dot").read_text().startswith("digraph")
+
+
+def test_cli_reports_bad_input_and_usage(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    bad = tmp_path / "bad.taems"
+    bad.write_text("(spec_task (label T)\n")
+    assert main(["render", str(bad), "-o", str(tmp_path / "x.dot")]) == 1
+    assert "bad.taems:1:1: error" in capsys.readouterr().err
+    src = str(DOT_DATA / "choice.taems")
+    assert main(["render", src, "-o", str(tmp_path / "x.pdf")]) == 1
+    assert ".svg, .png or .dot" in capsys.readouterr().err
+    assert main(["render", src, "-o", str(tmp_path / "x.dot"), "--agent", "Nobody"]) == 1
+    assert "no agent 'Nobody'" in capsys.readouterr().err
+    assert main(["render", src, "-o", str(tmp_path / "x.png"), "--gantt"]) == 1
+    assert "SVG only" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_info:
+        main(["render", src])  # -o is required
+    assert exit_info.value.code == 2
+
+
+def test_cli_writes_to_stdout(capfdbinary: pytest.CaptureFixture[bytes]) -> None:
+    assert main(["render", str(DOT_DATA / "choice.taems"), "-o", "-", "--format", "dot"]) == 0
+    assert capfdbinary.readouterr().out.startswith(b'digraph "taems"')
+
+
+def test_environment_override_is_used_by_the_cli(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    fake = _fake_engine(tmp_path, "fake-dot")
+    monkeypatch.setenv("TAEMS_DOT", str(fake))
+    out = tmp_path / "x.svg"
+    assert main(["render", str(DOT_DATA / "choice.taems"), "-o", str(out)]) == 0
+    assert out.read_bytes() == b"<svg/>\n"
+    assert os.environ["TAEMS_DOT"] == str(fake)
