@@ -57,12 +57,20 @@ def run(args: argparse.Namespace) -> int:
         print(f"rcrs generate: {args.out_dir}: {err.strerror or err}", file=sys.stderr)
         return 1
     width, height = city.size_m
+    counts = ", ".join(
+        _count(n, word)
+        for n, word in ((len(city.roads), "road"), (len(city.buildings), "building"), (args.refuges, "refuge"),
+                        (args.civilians, "civilian"))  # fmt: skip
+    )
     print(
-        f"{out}: {rows} x {cols} blocks ({width:.0f} m x {height:.0f} m), {len(city.roads)} roads, "
-        f"{len(city.buildings)} buildings, {args.refuges} refuges, {args.civilians} civilians, "
+        f"{out}: {rows} x {cols} blocks ({width:.0f} m x {height:.0f} m), {counts}, "
         f"{args.police} police, {args.ambulance} ambulance, {args.fire} fire"
     )
     return 0
+
+
+def _count(n: int, word: str) -> str:
+    return f"{n} {word}" + ("" if n == 1 else "s")
 
 
 def add_parser(subparsers) -> None:
