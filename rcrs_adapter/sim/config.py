@@ -382,6 +382,9 @@ def parse_override(text: str) -> tuple[str, str]:
 
 
 # --- the Config value --------------------------------------------------------------------
+_MISSING: Any = object()
+
+
 class Config(Mapping[str, str]):
     """A loaded configuration: the files' key/value strings plus overrides, read
     through typed getters that fall back to the registered defaults.
@@ -439,22 +442,24 @@ class Config(Mapping[str, str]):
         except ValueError:
             raise ConfigError(f"{key} = {value!r}: expected {_TYPE_NAMES[type_]}", file=self.source) from None
 
-    def get_str(self, key: str, default: Any = None) -> Any:
-        return self._typed(key, "str", default if default is not None else _MISSING)
+    # Each getter raises ConfigError when the key has no value (in the files, the
+    # overrides or the registry) and no ``default`` is given.
+    def get_str(self, key: str, default: Any = _MISSING) -> Any:
+        return self._typed(key, "str", default)
 
-    def get_int(self, key: str, default: Any = None) -> int:
-        return self._typed(key, "int", default if default is not None else _MISSING)
+    def get_int(self, key: str, default: Any = _MISSING) -> Any:
+        return self._typed(key, "int", default)
 
-    def get_float(self, key: str, default: Any = None) -> float:
-        return self._typed(key, "float", default if default is not None else _MISSING)
+    def get_float(self, key: str, default: Any = _MISSING) -> Any:
+        return self._typed(key, "float", default)
 
-    def get_bool(self, key: str, default: Any = None) -> bool:
-        return self._typed(key, "bool", default if default is not None else _MISSING)
+    def get_bool(self, key: str, default: Any = _MISSING) -> Any:
+        return self._typed(key, "bool", default)
 
-    def get_list(self, key: str, default: Any = None) -> list[str]:
+    def get_list(self, key: str, default: Any = _MISSING) -> Any:
         """RCRS's array value: split on spaces and commas."""
-        value = self._typed(key, "str", default if default is not None else _MISSING)
-        if isinstance(value, list):
+        value = self._typed(key, "str", default)
+        if not isinstance(value, str):
             return value
         return [token for token in re.split(r"[ ,]", value) if token]
 
@@ -473,8 +478,7 @@ class Config(Mapping[str, str]):
             text = format_value(value)
             known.check(text, where=where)
             data[key] = text
-        result = Config(data, source=self.source)
-        return result
+        return Config(data, source=self.source)
 
     def with_comms_preset(self, name: str) -> Config:
         """A copy whose ``comms.*`` keys come from a bundled preset
@@ -488,9 +492,6 @@ class Config(Mapping[str, str]):
         merged = {k.name: k.default for k in KNOWN_KEYS.values() if k.default is not None and "{n}" not in k.name}
         merged.update(self._data)
         return dict(sorted(merged.items()))
-
-
-_MISSING = object()
 
 
 # --- loading -------------------------------------------------------------------------------

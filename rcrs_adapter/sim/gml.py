@@ -296,7 +296,8 @@ def _xml_reason(err: ET.ParseError) -> str:
 
 
 def _pretty(tag: str) -> str:
-    return tag.replace(f"{{{_RCR}}}", "rcr:").replace(f"{{{_GML}}}", "gml:")
+    """A namespaced XML name with the usual prefixes."""
+    return tag.replace(f"{{{_RCR}}}", "rcr:").replace(f"{{{_GML}}}", "gml:").replace(f"{{{_XLINK}}}", "xlink:")
 
 
 def _int_attr(element: ET.Element, name: str, where: str, source: str, *, default: int | None = None) -> int:
@@ -304,7 +305,7 @@ def _int_attr(element: ET.Element, name: str, where: str, source: str, *, defaul
     if value is None:
         if default is not None:
             return default
-        raise MapError(f"{where}: missing attribute {_pretty(name).replace(f'{{{_GML}}}', 'gml:')}", file=source)
+        raise MapError(f"{where}: missing attribute {_pretty(name)}", file=source)
     try:
         return int(value)
     except ValueError:

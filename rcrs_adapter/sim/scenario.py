@@ -132,7 +132,7 @@ class Placements:
 
         for refuge in self.refuges:
             need("refuge", refuge.location, building=True)
-        for element, kind in BUILDING_ELEMENTS.items():
+        for element in BUILDING_ELEMENTS:
             for location in getattr(self, _FIELD_OF[element]):
                 need(element, location, building=True)
         for location in self.fires:
@@ -368,7 +368,9 @@ def load_scenario(
     a folder with ``scenario.xml`` directly in it, or a ``scenario.xml`` file.
 
     ``map_dir`` (a folder with ``map.gml``, or the ``map.gml`` itself) and
-    ``config_dir`` (a config folder or file) replace what the folder has.
+    ``config_dir`` (a config folder or file) replace what the folder has. Without
+    ``config_dir`` the config is the scenario's ``config/`` folder, else the one
+    beside the map folder, else the bundled RCRS test-map config.
     """
     path = Path(path)
     if not path.exists():
@@ -396,7 +398,10 @@ def load_scenario(
         config = load_config(config_dir)
         config_path: Path | None = Path(config_dir)
     else:
+        # the scenario's own config folder, else the one beside the map folder (RCRS's layout)
         candidates = [base / "config", scenario_file.parent / "config", scenario_file.parent.parent / "config"]
+        if map_dir is not None:
+            candidates.append(map_file.parent.parent / "config")
         found = next((c for c in candidates if c.is_dir()), None)
         config = load_config(found) if found is not None else default_config()
         config_path = found

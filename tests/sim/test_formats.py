@@ -89,12 +89,21 @@ def test_calibration_scenarios_load_with_the_test_map(rcrs_maps_dir: Path) -> No
         world = scenario.build_world()
         assert [a.id for a in world.refuges()] == [255]
         assert len(list(world.civilians())) == 9
-    # a scenario.xml file also works, and the map folder may be the map.gml itself
+    # a scenario.xml file also works, the map folder may be the map.gml itself, and the
+    # config folder beside the map folder is the default
     scenario = load_scenario(
         rcrs_maps_dir / "calibration" / "calib-1" / "scenario.xml", map_dir=rcrs_maps_dir / "test" / "map" / "map.gml"
     )
-    assert scenario.config_path is None  # no config folder: the bundled RCRS config
+    assert scenario.config_path == rcrs_maps_dir / "test" / "config"
+
+
+def test_without_a_config_folder_the_bundled_config_is_used(tmp_path: Path, rcrs_maps_dir: Path) -> None:
+    for name in ("map.gml", "scenario.xml"):
+        (tmp_path / name).write_bytes((rcrs_maps_dir / "test" / "map" / name).read_bytes())
+    scenario = load_scenario(tmp_path)
+    assert scenario.config_path is None
     assert scenario.config.get_int("random.seed") == 1023
+    assert scenario.config == load_scenario(rcrs_maps_dir / "test").config
 
 
 def _gml(test_map: Path) -> str:
