@@ -50,10 +50,10 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Iterable, Sequence, Set
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
-from taems.errors import Span
+from taems.errors import InvalidStructure, Span
 from taems.model import (
     NLE,
     QAF_ALIASES,
@@ -73,7 +73,7 @@ from taems.model import (
     Value,
 )
 
-__all__ = ["dumps", "format_text", "INDENT", "LINE_WIDTH", "INT_TYPES", "FLOAT_TYPES"]
+__all__ = ["dumps", "format_text", "quote", "symbol", "head", "number", "value", "INDENT", "LINE_WIDTH", "INT_TYPES", "FLOAT_TYPES"]
 
 #: Spaces per nesting level.
 INDENT = "  "
@@ -110,6 +110,31 @@ def symbol(text: str) -> str:
     if _SYMBOL.match(text) and not _NUMBER.match(text):
         return text
     return quote(text)
+
+
+def head(name: str, what: str) -> str:
+    """A name in head position (an outcome, attribute key, type tag, slider, form
+    kind): it must be a bare symbol, since the reader takes a quoted head for a value.
+
+    Raises
+    ------
+    InvalidStructure
+        ``name`` cannot be written bare (code ``E217``).
+
+    >>> head("Method1A_o0", "outcome name")
+    'Method1A_o0'
+    >>> head("two words", "outcome name")
+    Traceback (most recent call last):
+    ...
+    taems.errors.InvalidStructure: outcome name 'two words' cannot be written in TAEMS text: it must be a symbol (no spaces, parentheses, quotes or ';', not a number)
+    """
+    if _SYMBOL.match(name) and not _NUMBER.match(name):
+        return name
+    raise InvalidStructure(
+        f"{what} {name!r} cannot be written in TAEMS text: it must be a symbol (no spaces,"
+        " parentheses, quotes or ';', not a number)",
+        code="E217",
+    )
 
 
 def number(x: float) -> str:
@@ -164,6 +189,10 @@ class _Line:
     text: str
     key: str | None = None
     span: Span | None = None
+    #: ``fmt`` only: comment lines ("" for a kept blank line) to write before this
+    #: field, and those that ended its source line, to write after it.
+    leading: list[str] = field(default_factory=list)
+    trailing: list[str] = field(default_factory=list)
 
 
 @dataclass
@@ -174,6 +203,29 @@ class _Block:
     key: str | None = None
     children: list["_Line | _Block"] = field(default_factory=list)
     span: Span | None = None
+    leading: list[str] = field(default_factory=list)
+    trailing: list[str] = field(default_factory=list)
+    #: ``fmt`` only: comments after the block's last part, written before its ``)``.
+    inside: list[str] = field(default_factory=list)
+
+    def walk(self) -> "Iterable[_Line | _Block]":
+        yield self
+        for child in self.children:
+            if isinstance(child, _Block):
+                yield from child.walk()
+            else:
+                yield child
+
+    def parts(self) -> "list[_Line | _Block]":
+        """The children that have a span, looking through those that have none
+        (a ``spec_attributes`` block the source did not have)."""
+        out: list[_Line | _Block] = []
+        for child in self.children:
+            if child.span is not None:
+                out.append(child)
+            elif isinstance(child, _Block):
+                out.extend(child.parts())
+        return out
 
     def line(self, name: str, *parts: str) -> None:
         self.children.append(_Line(f"({' '.join((name, *parts))})", name))
@@ -192,10 +244,10 @@ def _attributes(block: _Block, attrs: Sequence[Attribute]) -> None:
         return
     sub = _Block("spec_attributes", "spec_attributes")
     for a in attrs:
-        parts = [symbol(a.key)]
+        parts = [head(a.key, "attribute key")]
         v = a.value
         if a.type is not None:
-            parts.append(symbol(a.type))
+            parts.append(head(a.type, f"type of attribute {a.key!r}"))
             # The reader converts a typed number to its type; write what it will hold,
             # so writing again gives the same text.
             if a.type in FLOAT_TYPES and isinstance(v, int) and not isinstance(v, bool):
@@ -222,7 +274,7 @@ def _unnamed(m: Method) -> bool:
 
 def _outcome(o: Outcome, unnamed: bool) -> _Block:
     name = "outcome" if unnamed else o.name
-    block = _Block(symbol(name), name, span=o.span)
+    block = _Block(head(name, "outcome name"), name, span=o.span)
     block.line("density", number(o.density))
     block.line("quality_distribution", distribution(o.quality))
     block.line("duration_distribution", distribution(o.duration))
@@ -321,7 +373,7 @@ def _criteria(c: Criteria) -> _Block:
         b.line("label", symbol(c.label))
     # Sliders keep their stored order: it is part of the model's value.
     for name, x in c.sliders:
-        b.line(name, number(x))
+        b.line(head(name, "slider name"), number(x))
     return b
 
 
@@ -349,7 +401,7 @@ def _sexpr(v: Value) -> "_Line | _Block":
 
 
 def _unknown(u: UnknownForm) -> _Block:
-    return _Block(symbol(u.kind), u.kind, [_sexpr(x) for x in u.body], span=u.span)
+    return _Block(head(u.kind, "form name"), u.kind, [_sexpr(x) for x in u.body], span=u.span)
 
 
 def _form(f: Form) -> _Block:
@@ -373,79 +425,48 @@ def _form(f: Form) -> _Block:
 
 
 # -- rendering, with comments put back ------------------------------------------------------
-class _Comments:
-    """The source's comments in line order, handed out as the layout passes them.
-
-    ``blank_after`` holds the lines of comments that a blank line followed in the
-    source; the blank line is kept, so separate comment paragraphs stay separate.
-    """
-
-    def __init__(self, comments: Iterable[tuple[int, str]], blank_after: Set[int] = frozenset()):
-        self._items = sorted(comments, key=lambda c: c[0])
-        self._next = 0
-        self._blank_after = blank_after
-
-    def before(self, line: float) -> list[str]:
-        """Every comment not yet written that starts on a line before ``line``."""
-        out: list[str] = []
-        while self._next < len(self._items) and self._items[self._next][0] < line:
-            at, text = self._items[self._next]
-            out.append(text.rstrip())
-            if at in self._blank_after:
-                out.append("")
-            self._next += 1
-        return out
-
-    def rest(self) -> list[str]:
-        return self.before(math.inf)
-
-
 def _indented(pad: str, lines: list[str]) -> list[str]:
     return [pad + x if x else "" for x in lines]
 
 
-def _render(node: "_Line | _Block", depth: int, out: list[str], comments: _Comments) -> None:
+def _render(node: "_Line | _Block", depth: int, out: list[str]) -> None:
     pad = INDENT * depth
-    if node.span is not None:
-        out.extend(_indented(pad, comments.before(node.span.line)))
+    out.extend(_indented(pad, node.leading))
     if isinstance(node, _Line):
         out.append(pad + node.text)
+        out.extend(pad + c for c in node.trailing)
         return
     out.append(f"{pad}({node.head}")
     for child in node.children:
-        _render(child, depth + 1, out, comments)
-    if node.span is not None:
-        # Comments inside the block after its last part stay inside it.
-        inside = comments.before(node.span.end_line + 1)
-        while inside and not inside[-1]:
-            inside.pop()
-        out.extend(_indented(pad + INDENT, inside))
+        _render(child, depth + 1, out)
+    # A comment that ended the block's last line stays inside it too: after the ')'
+    # it would belong to whatever follows.
+    out.extend(_indented(pad + INDENT, _strip(node.inside) + node.trailing))
     out.append(pad + ")")
+
+
+def _strip(lines: list[str]) -> list[str]:
+    """``lines`` without blank lines at the end."""
+    end = len(lines)
+    while end and not lines[end - 1]:
+        end -= 1
+    return lines[:end]
 
 
 def _write(
     structure: TaskStructure,
-    comments: _Comments,
-    outline: "_Outline | None" = None,
+    blocks: list[_Block],
+    before_version: list[str] = [],  # noqa: B006 - never mutated
+    tail: list[str] = [],  # noqa: B006
 ) -> str:
     chunks: list[list[str]] = []
     if structure.version is not None:
+        chunks.append([*before_version, f"(spec_version {quote(structure.version)})"])
+    for block in blocks:
         lines: list[str] = []
-        if outline is not None and outline.version_line is not None:
-            lines.extend(comments.before(outline.version_line))
-        lines.append(f"(spec_version {quote(structure.version)})")
+        _render(block, 0, lines)
         chunks.append(lines)
-    for f in structure.forms:
-        block = _form(f)
-        if outline is not None:
-            outline.anchor(block)
-        lines = []
-        _render(block, 0, lines, comments)
-        chunks.append(lines)
-    chunks.append(comments.rest())
-    for lines in chunks:  # a blank line after a comment is never a form's last line
-        while lines and not lines[-1]:
-            lines.pop()
+    chunks.append(_strip(tail))
     return "".join("\n".join(lines) + "\n\n" for lines in chunks if lines)[:-1]
 
 
@@ -456,7 +477,7 @@ def dumps(structure: TaskStructure) -> str:
     idempotent: ``dumps(loads(dumps(s))) == dumps(s)``. Comments are not written
     (they are not part of the model); :func:`format_text` keeps them.
     """
-    return _write(structure, _Comments(()))
+    return _write(structure, [_form(f) for f in structure.forms])
 
 
 # Field names the source may have used for a field the writer writes under ``key``:
@@ -558,9 +579,73 @@ def format_text(text: str, *, filename: str | None = None, lenient: bool = False
     from taems.api import loads
 
     structure = loads(text, filename=filename, lenient=lenient)
-    lines = text.splitlines()
-    blank_after = {
-        line for line, _ in structure.comments if line < len(lines) and not lines[line].strip()
-    }
     outline = _Outline(text, filename)
-    return _write(structure, _Comments(structure.comments, blank_after), outline)
+    blocks = [_form(f) for f in structure.forms]
+    for block in blocks:
+        outline.anchor(block)
+    before_version, tail = _attach(structure.comments, text.splitlines(), blocks, outline.version_line)
+    return _write(structure, blocks, before_version, tail)
+
+
+def _attach(
+    comments: Sequence[tuple[int, str]],
+    lines: Sequence[str],
+    blocks: list[_Block],
+    version_line: int | None,
+) -> tuple[list[str], list[str]]:
+    """Hand each comment to the part of the layout it belongs with.
+
+    A comment that ends a line of code goes after the field that ended last before
+    it on that line; any other goes before the part that follows it in the source,
+    within the innermost block around it, or at the end of that block when nothing
+    follows. Returns the comments before ``spec_version`` and those at the end.
+    """
+    ends: dict[int, list[_Line | _Block]] = {}
+    for block in blocks:
+        for node in block.walk():
+            if node.span is not None:
+                ends.setdefault(node.span.end_line, []).append(node)
+    forms = [b for b in blocks if b.span is not None]
+    before_version: list[str] = []
+    tail: list[str] = []
+    for line, raw in comments:
+        text = raw.rstrip()
+        source = lines[line - 1].rstrip("\r") if 0 < line <= len(lines) else ""
+        col = len(source) - len(raw.rstrip("\r")) + 1  # a comment runs to the end of its line
+        ended = [n for n in ends.get(line, ()) if n.span.end_col <= col]  # type: ignore[union-attr]
+        if source[: col - 1].strip() and ended:
+            max(ended, key=lambda n: n.span.end_col).trailing.append(text)  # type: ignore[union-attr]
+            continue
+        blank = line < len(lines) and not lines[line].strip()
+        entry = [text, ""] if blank else [text]
+        at = (line, col)
+        parts: list[_Line | _Block] = forms
+        inner: _Block | None = None
+        while True:
+            around = next((p for p in parts if isinstance(p, _Block) and _inside(at, p.span)), None)
+            if around is None:
+                break
+            inner, parts = around, around.parts()
+        following = [p for p in parts if _start(p.span) > at]
+        first = min(following, key=lambda p: _start(p.span), default=None)
+        if inner is None and version_line is not None and line < version_line and (
+            first is None or first.span.line > version_line  # type: ignore[union-attr]
+        ):
+            before_version.extend(entry)
+        elif first is not None:
+            first.leading.extend(entry)
+        elif inner is not None:
+            inner.inside.extend(entry)
+        else:
+            tail.extend(entry)
+    return before_version, tail
+
+
+def _start(span: Span | None) -> tuple[int, int]:
+    assert span is not None
+    return (span.line, span.col)
+
+
+def _inside(at: tuple[int, int], span: Span | None) -> bool:
+    assert span is not None
+    return (span.line, span.col) < at < (span.end_line, span.end_col)

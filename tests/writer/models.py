@@ -30,6 +30,7 @@ from taems.model import (
     TaskStructure,
     UnknownForm,
 )
+from taems.writer import symbol
 
 _SYMBOL_CHARS = string.ascii_letters + string.digits + "_-#.[]"
 
@@ -64,6 +65,9 @@ def distributions(draw: st.DrawFn, values: st.SearchStrategy[float] = numbers) -
     return Distribution(vs, [w / total for w in ws])
 
 
+# Names in head position (outcomes, attribute keys) must be bare symbols.
+heads = labels.filter(lambda x: symbol(x) == x)
+
 atoms = st.one_of(
     st.integers(-10**6, 10**6),
     st.floats(allow_nan=False, allow_infinity=False),
@@ -75,7 +79,7 @@ values = st.recursive(atoms, lambda inner: st.lists(inner, max_size=3).map(tuple
 
 @st.composite
 def attributes(draw: st.DrawFn) -> tuple[Attribute, ...]:
-    keys = draw(st.lists(labels.filter(lambda x: x.isidentifier()), max_size=3, unique=True))
+    keys = draw(st.lists(heads, max_size=3, unique=True))
     out = []
     for k in keys:
         typ = draw(st.sampled_from([None, "Integer", "Float", "String", "Vector"]))
@@ -86,7 +90,7 @@ def attributes(draw: st.DrawFn) -> tuple[Attribute, ...]:
 @st.composite
 def outcomes(draw: st.DrawFn) -> tuple[Outcome, ...]:
     n = draw(st.integers(1, 3))
-    names = draw(st.lists(labels, min_size=n, max_size=n, unique=True))
+    names = draw(st.lists(heads, min_size=n, max_size=n, unique=True))
     ws = draw(st.lists(st.integers(1, 9), min_size=n, max_size=n))
     out = []
     for name, w in zip(names, ws):
