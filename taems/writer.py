@@ -53,7 +53,7 @@ import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
-from taems.errors import InvalidStructure, Span
+from taems.errors import InvalidStructure, Span, TaemsError
 from taems.model import (
     NLE,
     QAF_ALIASES,
@@ -564,21 +564,26 @@ def _anchor(block: _Block, source: _Source) -> None:
 def format_text(text: str, *, filename: str | None = None, lenient: bool = False) -> str:
     """``text`` in canonical form with its comments kept (what ``taems fmt`` prints).
 
-    A comment goes back before the field, outcome, attribute or form that followed it
-    in the source; one after the last part of a form stays at the end of that form;
-    the rest go to the end of the file. A blank line after a comment is kept.
-    Canonical names replace aliases (``q_and`` becomes ``q_min``, ``spec_uses``
-    becomes ``spec_consumes``), and with ``lenient=True`` a generator's keys become
-    the standard fields.
+    Formatting is about the text, not its meaning: a file that reads but does not
+    validate (an undefined label, densities that do not sum to 1) is formatted too;
+    ``taems check`` reports those. Canonical names replace aliases (``q_and``
+    becomes ``q_min``, ``spec_uses`` becomes ``spec_consumes``), and with
+    ``lenient=True`` a generator's keys become the standard fields. Where comments
+    go: ``docs/writer.md``.
 
     Raises
     ------
-    TaemsSyntaxError, ValidationError
-        As :func:`taems.loads` does for the same text.
+    TaemsError
+        The text does not read (a syntax error, a malformed field); its
+        ``diagnostics`` are the reader's.
     """
-    from taems.api import loads
+    from taems.grammar.reader import parse
 
-    structure = loads(text, filename=filename, lenient=lenient)
+    structure, diagnostics = parse(text, filename=filename, lenient=lenient, validate=False)
+    if structure is None:
+        errors = [d for d in diagnostics if d.severity == "error"]
+        first = errors[0]
+        raise TaemsError(first.message, span=first.span, code=first.code, diagnostics=diagnostics)
     outline = _Outline(text, filename)
     blocks = [_form(f) for f in structure.forms]
     for block in blocks:

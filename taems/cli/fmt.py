@@ -5,8 +5,11 @@ input); ``-i`` rewrites the files in place instead; ``--check`` writes nothing a
 exits 1 when some file is not already canonical. Comments are kept. Canonical names
 replace aliases (``q_and`` becomes ``q_min``, ``spec_uses`` becomes ``spec_consumes``).
 
-Exit codes: 0 success, 1 a file does not parse or validate (or, with ``--check``,
-would change), 2 usage.
+Formatting is about the text: a file that reads is formatted even when it does not
+validate (``taems check`` reports that).
+
+Exit codes: 0 success, 1 a file does not read (or, with ``--check``, would change),
+2 usage.
 """
 
 from __future__ import annotations

@@ -175,9 +175,14 @@ def _duplicates(s: TaskStructure, r: _Report) -> None:
         if first is None:
             seen[f.label] = f
         else:
+            again = (
+                f"{_what(f)} is defined twice"
+                if _what(f) == _what(first)
+                else f"{_what(f)} reuses the label of {_what(first)}"
+            )
             r.error(
                 "E202",
-                f"duplicate label '{f.label}': {_what(f)} is already defined as {_what(first)}",
+                f"duplicate label '{f.label}': {again}",
                 f.span,
                 [_note(f"'{f.label}' first defined here", first.span)],
             )

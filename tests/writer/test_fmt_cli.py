@@ -91,11 +91,15 @@ def test_a_missing_file_exits_1(tmp_path: Path, capsys: pytest.CaptureFixture[st
     assert "nope.taems" in capsys.readouterr().err
 
 
-def test_validation_errors_exit_1(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_file_that_reads_but_does_not_validate_is_formatted(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """fmt is about the text: `taems check` reports what the structure gets wrong."""
     path = tmp_path / "undefined.taems"
-    path.write_text("(spec_task (label T) (subtasks ghost) (qaf q_sum))\n")
-    assert main(["fmt", str(path)]) == 1
-    assert "undefined label 'ghost'" in capsys.readouterr().err
+    path.write_text("(spec_task (label T) (subtasks ghost) (qaf q_and))\n")
+    assert main(["fmt", str(path)]) == 0
+    assert capsys.readouterr().out == "(spec_task\n  (label T)\n  (subtasks ghost)\n  (qaf q_min)\n)\n"
+    assert main(["check", str(path)]) == 1
 
 
 @pytest.mark.parametrize("argv", [["fmt"], ["fmt", "--check", "-i", "x.taems"], ["fmt", "--bogus", "x"]])

@@ -293,3 +293,34 @@ def test_nle_powers_and_delays_are_checked() -> None:
         )
     )
     assert sorted(codes(s)) == ["E203", "E210"]
+
+
+FIVE_ERRORS = """\
+(spec_agent (label A))
+(spec_task_group (label T) (subtasks a b c ghost) (qaf q_sum))
+(spec_method (label a) (agent A)
+  (outcomes (o (density 1) (quality_distribution 1 1) (duration_distribution 1 1))))
+(spec_task (label a) (qaf q_max))
+(spec_method (label b) (agent A)
+  (outcomes (o (density 1) (quality_distribution 1 1) (duration_distribution -1 1))))
+(spec_enables (label e) (from b) (to nowhere))
+(spec_method (label c) (deadline 3) (earliest_start_time 9) (agent A))
+"""
+
+
+def test_a_file_with_five_errors_gives_five_diagnostics() -> None:
+    import taems
+
+    with pytest.raises(ValidationError) as info:
+        taems.loads(FIVE_ERRORS, filename="five.taems")
+    got = [(d.span.line, d.code, d.message) for d in info.value.diagnostics]
+    assert got == [
+        (2, "E201", "undefined label 'ghost' in subtasks of spec_task_group 'T'"),
+        (5, "E202", "duplicate label 'a': spec_task 'a' reuses the label of spec_method 'a'"),
+        (7, "E210", "duration_distribution of outcome 'o' of spec_method 'b' has a negative value -1"),
+        (8, "E211", "spec_enables 'e': 'to nowhere' names nothing"),
+        (9, "E213", "the time window of spec_method 'c' cannot be met: earliest_start_time 9 is after its deadline 3"),
+    ]
+    assert all(d.span.file == "five.taems" for d in info.value.diagnostics)
+    (note,) = info.value.diagnostics[1].notes
+    assert (note.span.line, note.message) == (3, "'a' first defined here")
