@@ -37,7 +37,7 @@ def test_unreachable_targets_give_the_path_to_the_last_area_reached():
     cells[99] = (9, 9, "road")  # an island
     planner = PathPlanner(grid_map(cells, LINKS, {}))
     path = planner.path(11, [99])
-    assert path and path[-1] == planner.tree(11).order[-1] and 99 not in path
+    assert path and path[-1] == planner.tree(11).last and 99 not in path
     assert planner.nearest(11, [99]) is None
 
 

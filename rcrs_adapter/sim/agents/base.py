@@ -98,6 +98,7 @@ class SampleAgent:
         self.channels: tuple[int, ...] = (1,)  # "by default subscribe to channel 1"
         self.subscribed = False
         self.outbox: list[msg.Message] = []
+        self.routing = msg.Routing.from_config(self.config)
         # MessageTool
         self.last_position: EntityId = 0
         self.last_sent_time = 0
@@ -128,7 +129,7 @@ class SampleAgent:
         self._send_information_messages()
         self.search.update()
         commands.append(self.think())
-        commands.extend(msg.coordinate(self.outbox, self.config))
+        commands.extend(msg.coordinate(self.outbox, self.routing))
         return commands
 
     def think(self) -> Command:  # pragma: no cover - every tactics overrides it
@@ -144,11 +145,14 @@ class SampleAgent:
         malformed ones are dropped. Voice is only "Help"/"Ouch" counting in ADF,
         which nothing reads, so it is skipped."""
         received = []
+        me = self.id
+        decode = msg.decode
         for heard in observation.heard:
-            if heard.sender == self.id or not heard.data or heard.channel == 0:
+            data = heard.data
+            if heard.sender == me or not data or heard.channel == 0:
                 continue
             try:
-                received.append(msg.decode(bytes(heard.data)))
+                received.append(decode(data if type(data) is bytes else bytes(data)))
             except msg.MessageError:
                 continue
         return received
@@ -228,6 +232,13 @@ class SampleAgent:
             self.outbox.append(msg.CommandPolice(to=None, target=me.position, action=msg.CLEAR_REQUEST))
 
     def _max_travel_time(self, road: EntityId) -> int:
+        cache = per_map(self.static, "max-travel-time", lambda m: {})
+        value = cache.get(road)
+        if value is None:
+            value = cache[road] = self._compute_max_travel_time(road)
+        return value
+
+    def _compute_max_travel_time(self, road: EntityId) -> int:
         passable = [e for e in self.static.areas[road].edges if e.neighbour is not None]
         if len(passable) <= 1:
             return self.timesteps

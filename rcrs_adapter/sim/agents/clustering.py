@@ -81,12 +81,17 @@ def _java_int32(values: np.ndarray) -> np.ndarray:
     return ((values + 2**31) % 2**32) - 2**31
 
 
-def _nearest_last(dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
-    """Index along axis 1 of the smallest distance, ties to the last (ADF's
-    ``first < second ? first : second`` fold)."""
-    distance = np.hypot(dx, dy)
-    flipped = distance[:, ::-1]
-    return distance.shape[1] - 1 - np.argmin(flipped, axis=1)
+def _nearest_centre(x: np.ndarray, y: np.ndarray, cx: np.ndarray, cy: np.ndarray) -> np.ndarray:
+    """For each point, the index of the nearest centre, ties to the last one (ADF's
+    ``first < second ? first : second`` fold). Squared distances order the same as
+    Java's ``Math.hypot``; with integer coordinates below 2**26 every term here is an
+    exact float, so ties stay ties."""
+    cx, cy = cx[::-1].astype(float), cy[::-1].astype(float)
+    xf, yf = x.astype(float), y.astype(float)
+    d = np.outer(xf, -2.0 * cx)
+    d += np.outer(yf, -2.0 * cy)
+    d += cx * cx + cy * cy  # the points' own |p|^2 is the same for every centre
+    return len(cx) - 1 - np.argmin(d, axis=1)
 
 
 def kmeans(static_map: StaticMap, kind: str, seed: int, rounds: int = ROUNDS) -> Clustering:
@@ -102,25 +107,29 @@ def kmeans(static_map: StaticMap, kind: str, seed: int, rounds: int = ROUNDS) ->
     # worldInfo.getLocation() of an area: its x, y as Java ints
     x = np.array([int(areas[i].x) for i in ids], dtype=np.int64)
     y = np.array([int(areas[i].y) for i in ids], dtype=np.int64)
+    n = len(ids)
+    order = -np.arange(n)  # ties between members go to the later one
     rng = np.random.default_rng(seed)
-    centre_index = rng.choice(len(ids), size=k, replace=False)
-    fx, fy = x.astype(float), y.astype(float)
+    centre_index = rng.choice(n, size=k, replace=False)
     for _ in range(rounds):
-        label = _nearest_last(fx[:, None] - fx[centre_index][None, :], fy[:, None] - fy[centre_index][None, :])
+        label = _nearest_centre(x, y, x[centre_index], y[centre_index])
         counts = np.bincount(label, minlength=k)
         sum_x = _java_int32(_int_sums(x, label, k))
         sum_y = _java_int32(_int_sums(y, label, k))
+        safe = np.maximum(counts, 1)
+        # Java int division truncates toward zero
+        mean_x = np.trunc(sum_x / safe).astype(np.int64)
+        mean_y = np.trunc(sum_y / safe).astype(np.int64)
+        d = (x - mean_x[label]) ** 2 + (y - mean_y[label]) ** 2
+        ranked = np.lexsort((order, d, label))
+        first = np.ones(n, dtype=bool)
+        first[1:] = label[ranked][1:] != label[ranked][:-1]
         new_index = centre_index.copy()
-        for c in range(k):
-            if counts[c] == 0:  # cannot happen with distinct centres; Java would divide by 0
-                continue
-            mean_x = int(sum_x[c] / counts[c])  # Java int division truncates toward 0
-            mean_y = int(sum_y[c] / counts[c])
-            member = np.flatnonzero(label == c)
-            d = np.hypot(fx[member] - mean_x, fy[member] - mean_y)
-            new_index[c] = member[len(member) - 1 - int(np.argmin(d[::-1]))]
+        new_index[label[ranked][first]] = ranked[first]  # an empty cluster keeps its centre
+        if np.array_equal(new_index, centre_index):
+            break  # a fixed point: the remaining rounds would change nothing
         centre_index = new_index
-    label = _nearest_last(fx[:, None] - fx[centre_index][None, :], fy[:, None] - fy[centre_index][None, :])
+    label = _nearest_centre(x, y, x[centre_index], y[centre_index])
     members: list[set[EntityId]] = [set() for _ in range(k)]
     for area_id, c in zip(ids, label.tolist()):
         members[c].add(area_id)

@@ -75,6 +75,7 @@ __all__ = [
     "channel_number",
     "platoon_channels",
     "coordinate",
+    "Routing",
     "AT_REST",
     "AT_MOVE",
     "AT_RESCUE",
@@ -382,26 +383,44 @@ def platoon_channels(kind: str, config: Mapping[str, str]) -> tuple[int, ...]:
     return tuple(channel_number(kind, i, radio) for i in range(count))
 
 
-def coordinate(messages: Sequence[Message], config: Mapping[str, str]) -> list[Speak]:
+@dataclass(frozen=True)
+class Routing:
+    """The channel plan a platoon's coordinator uses: the radio channels of each
+    addressee type, and each channel's bandwidth."""
+
+    radio_channels: int
+    channels: Mapping[str, tuple[int, ...]]
+    bandwidth: Mapping[int, int]
+
+    @classmethod
+    def from_config(cls, config: Mapping[str, str]) -> "Routing":
+        radio = _config_int(config, "comms.channels.count", 4) - 1
+        channels = {kind: platoon_channels(kind, config) for kind in _AGENT_INDEX}
+        bandwidth = {c: _config_int(config, f"comms.channels.{c}.bandwidth", 1024) for c in range(1, max(radio, 0) + 1)}
+        return cls(max(radio, 0), channels, bandwidth)
+
+
+def coordinate(messages: Sequence[Message], routing: Routing | Mapping[str, str]) -> list[Speak]:
     """``DefaultMessageCoordinator`` + ``StandardCommunicationModule.send`` for a platoon:
     the radio ``Speak`` commands for this cycle's ``messages`` (in the order they were
-    added), channel by channel."""
-    radio = _config_int(config, "comms.channels.count", 4) - 1
-    if radio < 1 or not messages:
+    added), channel by channel. ``routing`` is a :class:`Routing` or the config."""
+    if not isinstance(routing, Routing):
+        routing = Routing.from_config(routing)
+    if routing.radio_channels < 1 or not messages:
         return []
     per_channel: dict[int, list[Message]] = {}
-    used_bits = [0] * radio
+    used_bits = [0] * routing.radio_channels
     addressed: dict[str, list[Message]] = {"police": [], "ambulance": [], "fire": []}
     for message in messages:
         for addressee in message.ADDRESSEES:
             addressed[addressee].append(message)
     for addressee in ("police", "ambulance", "fire"):
-        channels = platoon_channels(addressee, config)
-        if not channels:
+        channels = routing.channels[addressee]
+        if not channels or not addressed[addressee]:
             continue
         slot = 0
         channel = channels[slot]
-        capacity = _config_int(config, f"comms.channels.{channel}.bandwidth", 1024)
+        capacity = routing.bandwidth.get(channel, 0)
         for priority in (Priority.HIGH, Priority.NORMAL, Priority.LOW):
             for message in addressed[addressee]:
                 if message.priority != priority:
@@ -413,7 +432,7 @@ def coordinate(messages: Sequence[Message], config: Mapping[str, str]) -> list[S
                     slot += 1
                     if slot < len(channels):
                         channel = channels[slot]
-                        capacity = _config_int(config, f"comms.channels.{channel}.bandwidth", 1024)
+                        capacity = routing.bandwidth.get(channel, 0)
                         used_bits[channel - 1] += size
                     else:
                         break
@@ -422,4 +441,3 @@ def coordinate(messages: Sequence[Message], config: Mapping[str, str]) -> list[S
     for channel in sorted(per_channel):
         speaks.extend(Speak(channel, encode(m)) for m in per_channel[channel])
     return speaks
-

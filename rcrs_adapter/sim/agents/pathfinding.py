@@ -33,7 +33,7 @@ from __future__ import annotations
 import heapq
 import math
 import weakref
-from collections import OrderedDict, deque
+from collections import OrderedDict
 from collections.abc import Callable, Collection, Iterable
 from typing import TypeVar
 
@@ -75,38 +75,72 @@ def edge_midpoint(static_map: StaticMap, area: EntityId, neighbour: EntityId) ->
 class SearchTree:
     """A breadth-first search from ``root`` over the whole reachable graph.
 
-    ``rank[a]`` is the position at which the search discovers area ``a`` (the root is
-    0); ADF's early-stopping search finds, among a set of targets, exactly the one of
-    lowest rank, along the tree path.
+    ``rank(a)`` is the position at which the search discovers area ``a`` (the root
+    is 0, unreachable areas have none); ADF's early-stopping search finds, among a
+    set of targets, exactly the one of lowest rank, along the tree path. Stored as
+    lists over the planner's dense area indices, for speed.
     """
 
-    __slots__ = ("root", "order", "rank", "parent")
+    __slots__ = ("root", "_ids", "_index", "_parent", "_rank", "_last")
 
-    def __init__(self, root: EntityId, neighbours: dict[EntityId, tuple[EntityId, ...]]) -> None:
+    def __init__(self, root: EntityId, ids: list[EntityId], index: dict[EntityId, int], adjacency: list[list[int]]) -> None:
         self.root = root
-        order = [root]
-        parent: dict[EntityId, EntityId] = {root: root}
-        queue = deque((root,))
-        while queue:
-            node = queue.popleft()
-            for nxt in neighbours.get(node, ()):
-                if nxt not in parent:
+        self._ids = ids
+        self._index = index
+        n = len(ids)
+        parent = [-1] * n
+        rank = [-1] * n
+        start = index[root]
+        parent[start] = start
+        rank[start] = 0
+        queue = [start]
+        count = 1
+        for node in queue:  # the list grows while it is walked: a FIFO without pops
+            for nxt in adjacency[node]:
+                if rank[nxt] < 0:
                     parent[nxt] = node
-                    order.append(nxt)
+                    rank[nxt] = count
+                    count += 1
                     queue.append(nxt)
-        self.order = order
-        self.parent = parent
-        self.rank = {node: i for i, node in enumerate(order)}
+        self._parent = parent
+        self._rank = rank
+        self._last = ids[queue[-1]]
+
+    @property
+    def last(self) -> EntityId:
+        """The area the search reaches last."""
+        return self._last
+
+    def rank(self, area: EntityId) -> int | None:
+        i = self._index.get(area)
+        if i is None:
+            return None
+        r = self._rank[i]
+        return r if r >= 0 else None
+
+    def nearest(self, targets: Iterable[EntityId]) -> EntityId | None:
+        index, rank = self._index, self._rank
+        best, best_rank = None, None
+        for target in targets:
+            i = index.get(target)
+            if i is None:
+                continue
+            r = rank[i]
+            if r >= 0 and (best_rank is None or r < best_rank):
+                best, best_rank = target, r
+        return best
 
     def path_to(self, goal: EntityId) -> list[EntityId]:
-        """The tree path to ``goal``, without the root (``[root]`` for the root)."""
+        """The tree path to ``goal`` (reachable), without the root (``[root]`` for
+        the root itself)."""
         if goal == self.root:
             return [goal]
+        ids, parent = self._ids, self._parent
+        node = self._index[goal]
+        root = self._index[self.root]
         path = []
-        parent = self.parent
-        node = goal
-        while node != self.root:
-            path.append(node)
+        while node != root:
+            path.append(ids[node])
             node = parent[node]
         path.reverse()
         return path
@@ -126,6 +160,9 @@ class PathPlanner:
             )
             for area in areas.values()
         }
+        self._ids = sorted(areas)
+        self._index = {area: i for i, area in enumerate(self._ids)}
+        self._adjacency = [[self._index[n] for n in self.neighbours[area]] for area in self._ids]
         self._trees: OrderedDict[EntityId, SearchTree] = OrderedDict()
         self._max_trees = max_trees
         self._distance_trees: OrderedDict[EntityId, tuple[dict, dict]] = OrderedDict()
@@ -134,7 +171,7 @@ class PathPlanner:
     def tree(self, start: EntityId) -> SearchTree:
         tree = self._trees.get(start)
         if tree is None:
-            tree = SearchTree(start, self.neighbours)
+            tree = SearchTree(start, self._ids, self._index, self._adjacency)
             self._trees[start] = tree
             if len(self._trees) > self._max_trees:
                 self._trees.popitem(last=False)
@@ -144,23 +181,21 @@ class PathPlanner:
 
     def nearest(self, start: EntityId, targets: Iterable[EntityId]) -> EntityId | None:
         """The target ADF's search reaches first from ``start``, or None."""
-        rank = self.tree(start).rank
-        best, best_rank = None, None
-        for target in targets:
-            r = rank.get(target)
-            if r is not None and (best_rank is None or r < best_rank):
-                best, best_rank = target, r
-        return best
+        if start not in self._index:
+            return None
+        return self.tree(start).nearest(targets)
 
     def path(self, start: EntityId, targets: Collection[EntityId] | EntityId) -> list[EntityId]:
         """ADF ``DijkstraPathPlanning.calc()`` from ``start`` to the nearest of
         ``targets`` (one id or a collection), quirks included."""
         if isinstance(targets, int):
             targets = (targets,)
+        if start not in self._index:
+            return []
         tree = self.tree(start)
-        goal = self.nearest(start, targets)
+        goal = tree.nearest(targets)
         if goal is None:
-            goal = tree.order[-1]  # no target reachable: ADF walks back from the last area
+            goal = tree.last  # no target reachable: ADF walks back from the last area
         return tree.path_to(goal)
 
     # --- distances --------------------------------------------------------------------

@@ -85,6 +85,7 @@ class WorldModel:
         self.changed: frozenset[EntityId] = frozenset()
         self.last_seen: dict[EntityId, int] = {}
         self._by_kind: dict[str, set[EntityId]] = {}
+        self._sorted_kind: dict[str, tuple[EntityId, ...]] = {}
 
     # --- merging ----------------------------------------------------------------------
     def update(self, observation: Observation) -> None:
@@ -96,7 +97,7 @@ class WorldModel:
             last_seen[entity_id] = time
             if type(view) is HumanView:
                 if entity_id not in humans:
-                    self._by_kind.setdefault(view.kind, set()).add(entity_id)
+                    self._add_kind(view.kind, entity_id)
                 humans[entity_id] = view
             elif type(view) is RoadView:
                 self.road_blockades[entity_id] = tuple(view.blockades)
@@ -112,7 +113,7 @@ class WorldModel:
                     self.road_blockades[blockade.position] = tuple(b for b in listed if b != entity_id)
         me = observation.me
         if me.id not in humans:
-            self._by_kind.setdefault(me.kind, set()).add(me.id)
+            self._add_kind(me.kind, me.id)
         humans[me.id] = me
         self.me = me
         self.changed = frozenset(observation.changes)
@@ -141,18 +142,22 @@ class WorldModel:
                 damage=damage if damage is not None else -1,
                 buriedness=buriedness if buriedness is not None else -1,
             )
-            self._by_kind.setdefault(kind, set()).add(human_id)
+            self._add_kind(kind, human_id)
         else:
-            told = {}
-            if position is not None:
-                told["position"] = position
-            if hp is not None:
-                told["hp"] = hp
-            if damage is not None:
-                told["damage"] = damage
-            if buriedness is not None:
-                told["buriedness"] = buriedness
-            known = replace(known, **told)
+            new_position = known.position if position is None else position
+            new_hp = known.hp if hp is None else hp
+            new_damage = known.damage if damage is None else damage
+            new_buriedness = known.buriedness if buriedness is None else buriedness
+            if (new_position, new_hp, new_damage, new_buriedness) == (
+                known.position,
+                known.hp,
+                known.damage,
+                known.buriedness,
+            ):
+                return known
+            known = HumanView(
+                known.id, known.kind, new_position, known.x, known.y, new_hp, new_damage, new_buriedness
+            )
         self.humans[human_id] = known
         return known
 
@@ -194,9 +199,16 @@ class WorldModel:
     # --- questions --------------------------------------------------------------------
     def humans_of_kind(self, kind: str) -> Iterator[HumanView]:
         """Known humans of ``kind`` (one of ``HUMAN_KINDS``), in id order."""
+        ids = self._sorted_kind.get(kind)
+        if ids is None:
+            ids = self._sorted_kind[kind] = tuple(sorted(self._by_kind.get(kind, ())))
         humans = self.humans
-        for human_id in sorted(self._by_kind.get(kind, ())):
+        for human_id in ids:
             yield humans[human_id]
+
+    def _add_kind(self, kind: str, human_id: EntityId) -> None:
+        self._by_kind.setdefault(kind, set()).add(human_id)
+        self._sorted_kind.pop(kind, None)
 
     def blockades_on(self, road: EntityId) -> list[BlockadeView]:
         """The known blockades the road was last seen with (empty if never seen)."""
