@@ -50,6 +50,7 @@ from __future__ import annotations
 
 import math
 import re
+from bisect import bisect_left
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -73,7 +74,20 @@ from taems.model import (
     Value,
 )
 
-__all__ = ["dumps", "format_text", "quote", "symbol", "head", "number", "value", "INDENT", "LINE_WIDTH", "INT_TYPES", "FLOAT_TYPES"]
+__all__ = [
+    "dumps",
+    "format_text",
+    "quote",
+    "symbol",
+    "head",
+    "number",
+    "value",
+    "distribution",
+    "INDENT",
+    "LINE_WIDTH",
+    "INT_TYPES",
+    "FLOAT_TYPES",
+]
 
 #: Spaces per nesting level.
 INDENT = "  "
@@ -395,13 +409,16 @@ def _sexpr(v: Value) -> "_Line | _Block":
     while n_head < len(v) and not isinstance(v[n_head], tuple):
         n_head += 1
     n_head = max(n_head, 1)
-    head = " ".join(value(x) for x in v[:n_head])
-    rest = v[n_head:]
-    return _Block(head, key, [_sexpr(x) for x in rest])
+    return _Block(" ".join(value(x) for x in v[:n_head]), key, [_sexpr(x) for x in v[n_head:]])
 
 
 def _unknown(u: UnknownForm) -> _Block:
-    return _Block(head(u.kind, "form name"), u.kind, [_sexpr(x) for x in u.body], span=u.span)
+    kind = head(u.kind, "form name")
+    if not kind.startswith("spec_"):
+        raise InvalidStructure(
+            f"form name {kind!r} cannot be written in TAEMS text: forms are spec_*", code="E217"
+        )
+    return _Block(kind, u.kind, [_sexpr(x) for x in u.body], span=u.span)
 
 
 def _form(f: Form) -> _Block:
@@ -456,8 +473,8 @@ def _strip(lines: list[str]) -> list[str]:
 def _write(
     structure: TaskStructure,
     blocks: list[_Block],
-    before_version: list[str] = [],  # noqa: B006 - never mutated
-    tail: list[str] = [],  # noqa: B006
+    before_version: Sequence[str] = (),
+    tail: list[str] | None = None,
 ) -> str:
     chunks: list[list[str]] = []
     if structure.version is not None:
@@ -466,7 +483,7 @@ def _write(
         lines: list[str] = []
         _render(block, 0, lines)
         chunks.append(lines)
-    chunks.append(_strip(tail))
+    chunks.append(_strip(tail or []))
     return "".join("\n".join(lines) + "\n\n" for lines in chunks if lines)[:-1]
 
 
@@ -610,7 +627,8 @@ def _attach(
         for node in block.walk():
             if node.span is not None:
                 ends.setdefault(node.span.end_line, []).append(node)
-    forms = [b for b in blocks if b.span is not None]
+    forms = [b for b in blocks if b.span is not None]  # in source order
+    starts = [_start(b.span) for b in forms]
     before_version: list[str] = []
     tail: list[str] = []
     for line, raw in comments:
@@ -624,15 +642,18 @@ def _attach(
         blank = line < len(lines) and not lines[line].strip()
         entry = [text, ""] if blank else [text]
         at = (line, col)
-        parts: list[_Line | _Block] = forms
-        inner: _Block | None = None
-        while True:
+        # The top level by bisection (a big file has thousands of forms), then down.
+        i = bisect_left(starts, at)
+        inner: _Block | None = forms[i - 1] if i and _inside(at, forms[i - 1].span) else None
+        first: _Line | _Block | None = forms[i] if i < len(forms) else None
+        while inner is not None:
+            parts = inner.parts()
+            following = (p for p in parts if _start(p.span) > at)
+            first = min(following, key=lambda p: _start(p.span), default=None)
             around = next((p for p in parts if isinstance(p, _Block) and _inside(at, p.span)), None)
             if around is None:
                 break
-            inner, parts = around, around.parts()
-        following = [p for p in parts if _start(p.span) > at]
-        first = min(following, key=lambda p: _start(p.span), default=None)
+            inner = around
         if inner is None and version_line is not None and line < version_line and (
             first is None or first.span.line > version_line  # type: ignore[union-attr]
         ):

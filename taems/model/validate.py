@@ -25,9 +25,10 @@ E212   InvalidStructure      a method with no agent in a file that declares agen
 E213   InvalidStructure      a time window that cannot be met (a node's earliest start after its deadline)
 E214   InvalidStructure      a link to the wrong kind of thing (a subtask that is a resource, ...)
 E215   UndefinedNode         an agent that is not declared in a file that declares agents
-E216   InvalidStructure      an unknown QAF, NLE kind, resource model or commitment type
+E216   InvalidStructure      an unknown QAF, NLE kind or resource model
 W213   (warning)             a method whose shortest duration does not fit its window
 W214   (warning)             a window that is empty once intersected with its ancestors'
+W216   (warning)             an unknown commitment type
 W217   (warning)             more than one ``spec_evaluation_criteria`` (only the first is used)
 ====== ===================== ===============================================
 
@@ -48,7 +49,7 @@ E207 densities of spec_method 'm1' sum to 0.5, not 1
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
 from taems.errors import (
@@ -100,6 +101,7 @@ CODES: dict[str, tuple[type[ValidationError] | None, str]] = {
     "E216": (InvalidStructure, "unknown name"),
     "W213": (None, "method cannot fit its window"),
     "W214": (None, "empty inherited window"),
+    "W216": (None, "unknown commitment type"),
     "W217": (None, "several evaluation criteria"),
 }
 
@@ -292,7 +294,13 @@ def _names(s: TaskStructure, r: _Report, nodes: dict[str, Form]) -> None:
             r.error("E216", f"unknown QAF '{f.qaf}' in {_what(f)}", f.span)
         elif isinstance(f, Commitment):
             if f.type not in _COMMITMENT_TYPES:
-                r.error("E216", f"unknown commitment type '{f.type}' in {_what(f)}", f.span)
+                # A warning: the dialects name more types than the ones known here.
+                r.warning(
+                    "W216",
+                    f"unknown commitment type '{f.type}' in {_what(f)} (known: "
+                    f"{', '.join(_COMMITMENT_TYPES)})",
+                    f.span,
+                )
             if f.task is not None and f.task not in nodes:
                 r.error("E201", f"undefined label '{f.task}' in task of {_what(f)}", f.span)
 
@@ -341,21 +349,39 @@ def _agents(s: TaskStructure, r: _Report, nodes: dict[str, Form]) -> None:
             )
 
 
-def _check_distribution(
-    r: _Report, d: Distribution, where: str, span: Span | None, nonnegative: bool
-) -> None:
-    if not (bool(((d.values == d.values) & (abs(d.values) != math.inf)).all())):
-        r.error("E210" if nonnegative else "E203", f"{where} has a value that is not a finite number", span)
-        return
-    if (d.probs < 0).any() or not bool((abs(d.probs) != math.inf).all()):
-        r.error("E203", f"{where} has a negative probability", span)
-    elif abs(d.total() - 1.0) > TOLERANCE:
-        r.error("E203", f"{where} sums to {_fmt(d.total())}, not 1", span)
-    if nonnegative and d.min_value() < 0:
-        r.error("E210", f"{where} has a negative value {_fmt(d.min_value())}", span)
+def _distribution_problems(d: Distribution, nonnegative: bool) -> list[tuple[str, str]]:
+    """``(code, what is wrong)`` for one distribution; plain Python, since real
+    distributions have a handful of points and numpy's per-call cost would dominate."""
+    values, probs = d.values.tolist(), d.probs.tolist()
+    if not all(map(math.isfinite, values)):
+        return [("E210" if nonnegative else "E203", "has a value that is not a finite number")]
+    out = []
+    if any(p < 0 or not math.isfinite(p) for p in probs):
+        out.append(("E203", "has a negative or infinite probability"))
+    else:
+        total = math.fsum(probs)
+        if abs(total - 1.0) > TOLERANCE:
+            out.append(("E203", f"sums to {_fmt(total)}, not 1"))
+    if nonnegative and values[0] < 0:  # values are sorted
+        out.append(("E210", f"has a negative value {_fmt(values[0])}"))
+    return out
 
 
 def _distributions(s: TaskStructure, r: _Report) -> None:
+    # The reader shares one Distribution object among fields with the same text, so
+    # each distinct object is checked once (the object is kept so its id stays valid).
+    seen: dict[tuple[int, bool], tuple[Distribution, list[tuple[str, str]]]] = {}
+
+    def report(d: Distribution, nonnegative: bool, where: "Callable[[], str]", span: Span | None) -> None:
+        key = (id(d), nonnegative)
+        hit = seen.get(key)
+        if hit is None:
+            hit = seen[key] = (d, _distribution_problems(d, nonnegative))
+        if hit[1]:
+            place = where()
+            for code, problem in hit[1]:
+                r.error(code, f"{place} {problem}", span)
+
     for f in s.forms:
         if isinstance(f, Method):
             total = 0.0
@@ -369,7 +395,7 @@ def _distributions(s: TaskStructure, r: _Report) -> None:
                     ("duration_distribution", o.duration, True),
                     ("cost_distribution", o.cost, False),
                 ):
-                    _check_distribution(r, d, f"{name} of outcome '{o.name}' of {_what(f)}", span, nonneg)
+                    report(d, nonneg, lambda: f"{name} of outcome '{o.name}' of {_what(f)}", span)  # noqa: B023 - called at once
             if math.isfinite(total) and abs(total - 1.0) > TOLERANCE:
                 r.error("E207", f"densities of {_what(f)} sum to {_fmt(total)}, not 1", f.span)
         elif isinstance(f, NLE):
@@ -377,7 +403,7 @@ def _distributions(s: TaskStructure, r: _Report) -> None:
                 d = getattr(f, name)
                 if d is not None:
                     field_name = f.kind if name == "amount" else name
-                    _check_distribution(r, d, f"{field_name} of {_what(f)}", f.span, name == "delay")
+                    report(d, name == "delay", lambda: f"{field_name} of {_what(f)}", f.span)  # noqa: B023
 
 
 # -- graphs -----------------------------------------------------------------------------------------

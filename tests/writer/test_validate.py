@@ -274,12 +274,12 @@ def test_commitments_and_second_criteria() -> None:
             Agent("A"),
             Task("T", subtasks=("m",)),
             method("m", agent="A"),
-            Commitment("c", type="do", from_agent="A", to_agent="Z", task="ghost"),
+            Commitment("c", type="maybe", from_agent="A", to_agent="Z", task="ghost"),
             Criteria((("goodness_quality_slider", 1.0),)),
             Criteria((("goodness_cost_slider", 1.0),)),
         )
     )
-    assert sorted(codes(s)) == ["E201", "E215", "W217"]
+    assert sorted(codes(s)) == ["E201", "E215", "W216", "W217"]
 
 
 def test_nle_powers_and_delays_are_checked() -> None:
