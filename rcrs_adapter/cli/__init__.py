@@ -21,6 +21,7 @@ SUBCOMMANDS = {
     "generate": "rcrs_adapter.cli.generate",
     "experiment": "rcrs_adapter.cli.experiment",
     "sweep": "rcrs_adapter.cli.sweep",
+    "connect": "rcrs_adapter.cli.connect",
 }
 
 
