@@ -121,26 +121,32 @@ def _key_of_row(row: Mapping[str, Any]) -> tuple[str, str, str, int]:
 def run_one(spec: RunSpec) -> Row:
     """Run ``spec`` and return its tidy row (top-level so process pools and Dask
     can pickle it)."""
+    from rcrs_adapter.cli.info import scenario_info
     from rcrs_adapter.sim.agents import resolve_agents
     from rcrs_adapter.sim.env import run_episode
     from rcrs_adapter.sim.scenario import load_scenario
 
     started = time.perf_counter()
     overrides = dict(spec.overrides)
+    # agents first: an agent set may declare config keys the overrides use
+    factory = resolve_agents(spec.agents)
     scenario = load_scenario(spec.scenario, overrides=overrides or None)
-    result = run_episode(
-        scenario, resolve_agents(spec.agents), seed=spec.run_seed, cycles=spec.cycles
-    )
-    row: Row = {
-        "scenario": spec.scenario_name,
-        "agents": spec.agents,
-        "configuration": spec.configuration,
-        "replicate": spec.replicate,
-        "seed": spec.run_seed,
-        "overrides": overrides,
-    }
+    result = run_episode(scenario, factory, seed=spec.run_seed, cycles=spec.cycles)
+    row: Row = _result_fields(result)
     row.update(dict(spec.tags))
-    row.update(_result_fields(result))
+    row.update(
+        scenario=spec.scenario_name,
+        agents=spec.agents,
+        configuration=spec.configuration,
+        replicate=spec.replicate,
+        seed=spec.run_seed,
+        overrides=overrides,
+    )
+    # what the earthquake did in this run (as `rcrs info` reports it): it explains
+    # most of the spread between seeds
+    info = scenario_info(scenario, spec.run_seed)
+    row["civilians"] = info["civilians"]
+    row["buried_civilians"] = info["buried_civilians"]
     row["wall_s"] = round(time.perf_counter() - started, 3)
     return row
 

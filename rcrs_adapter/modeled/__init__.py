@@ -15,6 +15,12 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["factory"]
 
+# The modeled.* config keys are part of what the simulator accepts once this team
+# is in use (declaring keys is the registry's purpose, not a stray side effect).
+from rcrs_adapter.modeled.config import register as _register  # noqa: E402
+
+_register()
+
 
 def factory(agent_id: "EntityId", kind: str, static_map: "StaticMap", seed: int) -> "Agent":
     """Build the modeled agent for ``agent_id``: a TAEMS-scheduled PF, or an AT or FB

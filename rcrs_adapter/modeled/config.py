@@ -21,7 +21,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
 
-__all__ = ["ModeledConfig", "KEYS", "PREFIX", "default_config_values"]
+__all__ = ["ModeledConfig", "KEYS", "PREFIX", "default_config_values", "register"]
 
 PREFIX = "modeled."
 
@@ -31,6 +31,9 @@ class ModeledConfig:
     """The modeled team's settings. Field docs give the config key and the reason."""
 
     # --- the Police Force's TAEMS template (paper section 5.1) ----------------------
+    #: ``modeled.pf.template``: the template file; empty means the bundled copy of
+    #: examples/pf_template.taems (the paper's Fig. 3).
+    template: str = ""
     #: ``modeled.pf.baseline_quality``: the quality every candidate blockade starts
     #: with. The paper gives no number; only ratios matter to goodness.
     baseline_quality: float = 10.0
@@ -55,17 +58,35 @@ class ModeledConfig:
     #: target: ``area`` (AKClearArea toward the next waypoint: opens a 4 m lane,
     #: what RCRS teams do) or ``full`` (AKClear the obstacle away).
     low_level_clear: str = "area"
-    #: ``modeled.pf.idle``: what a PF with no candidate does: ``explore`` (walk to
-    #: the nearest road it has not seen, discovering blockades) or ``rest``.
-    idle: str = "explore"
+    #: ``modeled.pf.idle``: what a PF with no candidate does: ``follow`` (walk to
+    #: the nearest AT or FB it has seen until within half the voice range, so it
+    #: hears their requests; explore when it knows of none), ``explore`` (walk to
+    #: the roads around known buried civilians, then the nearest road it has not
+    #: seen) or ``rest``.
+    idle: str = "follow"
 
     # --- every modeled agent ---------------------------------------------------------
     #: ``modeled.stuck_cycles``: a moving agent whose position has not changed for
     #: this many cycles considers its path blocked.
     stuck_cycles: int = 2
+    #: ``modeled.give_up_after``: after getting stuck this many times on the way to
+    #: a target (each time speaking the blockade), an agent sets the target aside...
+    give_up_after: int = 3
+    #: ``modeled.give_up_cycles``: ...for this many cycles, and turns to another.
+    give_up_cycles: int = 40
     #: ``modeled.voice.repeat_cycles``: an unresolved announcement is spoken again
     #: after this many cycles (voice is lossy and only reaches 30 m).
     repeat_cycles: int = 10
+    #: ``modeled.voice.announce_repeats``: how many times a civilian announcement
+    #: is spoken at most (every ``repeat_cycles``) once the speaker stops seeing it.
+    announce_repeats: int = 12
+    #: ``modeled.reroute_penalty_mm``: after announcing the blockade that stops it,
+    #: an AT or FB prefers routes around that road, as if it were this much longer,
+    #: for ``repeat_cycles`` cycles; 0 waits for the PF instead.
+    reroute_penalty_mm: float = 200000.0
+    #: ``modeled.at.follow``: an AT with nothing to carry stays within half the
+    #: voice range of the nearest FB it has seen recently.
+    at_follow: bool = True
     #: ``modeled.at.wait_for_buried``: an AT with nothing to carry waits beside the
     #: nearest known buried civilian (as the ADF sample AT does) instead of searching.
     wait_for_buried: bool = True
@@ -91,8 +112,8 @@ class ModeledConfig:
     def validate(self) -> None:
         if self.low_level_clear not in ("area", "full"):
             raise ValueError(f"modeled.pf.low_level_clear must be area or full, not {self.low_level_clear!r}")
-        if self.idle not in ("explore", "rest"):
-            raise ValueError(f"modeled.pf.idle must be explore or rest, not {self.idle!r}")
+        if self.idle not in ("follow", "explore", "rest"):
+            raise ValueError(f"modeled.pf.idle must be follow, explore or rest, not {self.idle!r}")
         if len(self.weights) != 3:
             raise ValueError("modeled.pf.weights needs three numbers: quality,duration,cost")
         if self.alternatives < 1:
@@ -100,6 +121,7 @@ class ModeledConfig:
 
 
 _KEY_OF_FIELD = {
+    "template": "pf.template",
     "baseline_quality": "pf.baseline_quality",
     "civilian_factor": "pf.civilian_factor",
     "agent_factor": "pf.agent_factor",
@@ -111,7 +133,12 @@ _KEY_OF_FIELD = {
     "low_level_clear": "pf.low_level_clear",
     "idle": "pf.idle",
     "stuck_cycles": "stuck_cycles",
+    "give_up_after": "give_up_after",
+    "give_up_cycles": "give_up_cycles",
     "repeat_cycles": "voice.repeat_cycles",
+    "announce_repeats": "voice.announce_repeats",
+    "reroute_penalty_mm": "reroute_penalty_mm",
+    "at_follow": "at.follow",
     "wait_for_buried": "at.wait_for_buried",
 }
 
@@ -152,5 +179,17 @@ for _f in fields(ModeledConfig):
 
 
 def default_config_values() -> dict[str, str]:
-    """``KEYS`` as a fresh dict: what to register with the simulator's config."""
+    """``KEYS`` as a fresh dict."""
     return dict(KEYS)
+
+
+def register() -> None:
+    """Declare the ``modeled.*`` keys to the simulator's config registry, so they
+    can be given as overrides (``--set``, sweeps) and agents see their defaults."""
+    from rcrs_adapter.sim.config import register_keys
+
+    typed: dict[str, object] = {}
+    for f in fields(ModeledConfig):
+        value = getattr(ModeledConfig, f.name)
+        typed[PREFIX + _KEY_OF_FIELD[f.name]] = _format(value) if isinstance(value, tuple) else value
+    register_keys(typed, module="rcrs_adapter.modeled")

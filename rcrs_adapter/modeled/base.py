@@ -1,0 +1,459 @@
+"""What every modeled agent shares: its memory of what it perceived and heard, the
+map geometry it may use, route planning, stuck detection and the voice outbox.
+
+The agents see only what the simulator lets them perceive and hear: the
+:class:`~rcrs_adapter.sim.api.StaticMap` at start, each cycle's
+:class:`~rcrs_adapter.sim.api.Observation` (ChangeSet, own state, heard messages).
+Nothing here reads the simulator's world.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from rcrs_adapter.modeled import protocol
+from rcrs_adapter.modeled.config import ModeledConfig
+from rcrs_adapter.modeled.memory import Memory
+from rcrs_adapter.sim.api import (
+    BlockadeView,
+    Command,
+    EntityId,
+    HumanView,
+    Move,
+    Observation,
+    Rest,
+    Speak,
+    StaticMap,
+)
+
+if TYPE_CHECKING:  # pragma: no cover
+    from shapely.geometry import Polygon
+
+__all__ = ["ModeledAgent", "Router", "Outbox", "VOICE", "AGENT_RADIUS_MM"]
+
+VOICE = 0
+#: From this close to a building's door an agent sees into it (mm).
+DOOR_SIGHT_MM = 8000.0
+#: RCRS's traffic simulator treats an agent as a disc of this radius (mm).
+AGENT_RADIUS_MM = 500.0
+
+
+class Router:
+    """Shortest routes over the area graph of the static map, by length in mm
+    through edge midpoints (blockades ignored, like ADF's Dijkstra), with optional
+    per-area penalties. Single-source trees are cached until the penalties change.
+    """
+
+    def __init__(self, static_map: StaticMap) -> None:
+        self.static_map = static_map
+        self._adj: dict[EntityId, list[tuple[EntityId, float]]] = {}
+        for area in static_map.areas.values():
+            links = []
+            for edge in area.edges:
+                if edge.neighbour is None or edge.neighbour not in static_map.areas:
+                    continue
+                other = static_map.areas[edge.neighbour]
+                mx = (edge.start[0] + edge.end[0]) / 2
+                my = (edge.start[1] + edge.end[1]) / 2
+                w = math.hypot(area.x - mx, area.y - my) + math.hypot(other.x - mx, other.y - my)
+                links.append((edge.neighbour, w))
+            self._adj[area.id] = links
+        self._penalty: dict[EntityId, float] = {}
+        self._trees: dict[EntityId, tuple[dict[EntityId, float], dict[EntityId, EntityId]]] = {}
+
+    def set_penalties(self, penalties: dict[EntityId, float]) -> None:
+        if penalties != self._penalty:
+            self._penalty = dict(penalties)
+            self._trees.clear()
+
+    def tree(self, source: EntityId) -> tuple[dict[EntityId, float], dict[EntityId, EntityId]]:
+        cached = self._trees.get(source)
+        if cached is not None:
+            return cached
+        if len(self._trees) > 64:
+            self._trees.clear()
+        dist: dict[EntityId, float] = {source: 0.0}
+        prev: dict[EntityId, EntityId] = {}
+        heap = [(0.0, source)]
+        penalty = self._penalty
+        while heap:
+            d, node = heapq.heappop(heap)
+            if d > dist.get(node, math.inf):
+                continue
+            for other, w in self._adj.get(node, ()):
+                nd = d + w + penalty.get(other, 0.0)
+                if nd < dist.get(other, math.inf):
+                    dist[other] = nd
+                    prev[other] = node
+                    heapq.heappush(heap, (nd, other))
+        self._trees[source] = (dist, prev)
+        return dist, prev
+
+    def distance(self, source: EntityId, target: EntityId) -> float:
+        return self.tree(source)[0].get(target, math.inf)
+
+    def path(self, source: EntityId, target: EntityId) -> tuple[EntityId, ...] | None:
+        """Area ids from ``source`` to ``target`` inclusive, or None if unreachable."""
+        if source == target:
+            return (source,)
+        dist, prev = self.tree(source)
+        if target not in dist:
+            return None
+        out = [target]
+        while out[-1] != source:
+            out.append(prev[out[-1]])
+        return tuple(reversed(out))
+
+    def nearest(self, source: EntityId, targets: Iterable[EntityId]) -> EntityId | None:
+        """The reachable target closest to ``source`` (ties: lowest id)."""
+        dist = self.tree(source)[0]
+        best = min(((dist[t], t) for t in targets if t in dist), default=None)
+        return None if best is None else best[1]
+
+
+@dataclass
+class _Pending:
+    message: protocol.Message
+    priority: int  # lower first
+    next_time: int
+    repeats_left: int
+
+
+class Outbox:
+    """The agent's voice messages: one a cycle, most urgent first; an announcement
+    repeats every ``repeat_cycles`` while it stays relevant (voice is lossy and
+    short-ranged)."""
+
+    def __init__(self, repeat_cycles: int) -> None:
+        self.repeat_cycles = max(1, repeat_cycles)
+        self._pending: dict[tuple[type, int], _Pending] = {}
+
+    def announce(self, message: protocol.Message, *, priority: int, now: int, repeats: int = 1_000_000) -> None:
+        """Queue ``message`` (replacing an older one about the same entity)."""
+        key = (type(message), message.id)
+        old = self._pending.get(key)
+        if old is not None and old.message == message and old.priority == priority:
+            return
+        self._pending[key] = _Pending(message, priority, now, repeats)
+
+    def withdraw(self, kind: type, entity: EntityId) -> None:
+        self._pending.pop((kind, entity), None)
+
+    def __contains__(self, key: tuple[type, EntityId]) -> bool:
+        return key in self._pending
+
+    def next_message(self, now: int) -> bytes | None:
+        due = [(p.priority, p.next_time, k) for k, p in self._pending.items() if p.next_time <= now]
+        if not due:
+            return None
+        _, _, key = min(due, key=lambda t: (t[0], t[1], t[2][1]))
+        item = self._pending[key]
+        item.repeats_left -= 1
+        if item.repeats_left <= 0:
+            del self._pending[key]
+        else:
+            item.next_time = now + self.repeat_cycles
+        return protocol.encode(item.message)
+
+
+class ModeledAgent:
+    """The common part of the modeled PF, AT and FB.
+
+    Subclasses implement :meth:`decide` (the one action of the cycle); this class
+    keeps the memory up to date, decodes what was heard, detects being stuck and
+    adds the cycle's voice message.
+    """
+
+    kind = ""
+
+    def __init__(self, agent_id: EntityId, static_map: StaticMap, seed: int) -> None:
+        self.id = agent_id
+        self.static_map = static_map
+        self.config = ModeledConfig.from_mapping(static_map.config)
+        self.memory = Memory(static_map, agent_id)
+        self.router = Router(static_map)
+        self.outbox = Outbox(self.config.repeat_cycles)
+        self.repair_rate = float(static_map.config.get("clear.repair.rate", 15))
+        self.clear_distance = float(static_map.config.get("clear.repair.distance", 10000))
+        self.voice_range_mm = float(static_map.config.get("comms.channels.0.range", 30000))
+        #: what the agent trusts to be in clearing range: a metre of margin for
+        #: the difference between the outline it saw and the simulator's
+        self.clear_reach = self.clear_distance - 1000.0
+        self.me: HumanView | None = None
+        self.observation: Observation | None = None
+        #: road -> the cycle until which routes avoid it (it stopped us)
+        self._avoid: dict[EntityId, int] = {}
+        #: target area -> times the agent got stuck going there
+        self._stuck_on: dict[EntityId, int] = {}
+        #: target area -> the cycle until which it is set aside
+        self._set_aside: dict[EntityId, int] = {}
+        self._cluster: frozenset[EntityId] | None = None
+        self._searching: tuple[EntityId, ...] = ()
+        self._looked_into: set[EntityId] = set()
+        self._doors = None
+        self.time = 0
+        #: decoded messages heard this cycle, with their senders
+        self.heard: list[tuple[EntityId, protocol.Message]] = []
+        self._last_point: tuple[float, float] | None = None
+        self._still_cycles = 0
+        self._moving = False
+        self._polygons: dict[EntityId, Polygon] = {}
+        self._trace: dict[str, object] | None = None
+
+    # -- the Agent protocol ----------------------------------------------------------
+    def act(self, observation: Observation) -> Sequence[Command]:
+        self.time = observation.time
+        self.me = observation.me
+        self.observation = observation
+        self.memory.update(observation)
+        self.heard = []
+        for heard in observation.heard:
+            if heard.channel != VOICE or heard.sender == self.id:
+                continue
+            message = protocol.try_decode(heard.data)
+            if message is not None:
+                self.heard.append((heard.sender, message))
+        self._update_stuck(observation.me)
+        self._look_into_buildings()
+        trapped = self.trapped_in()
+        if trapped is not None and self.kind != "police":
+            self.announce_blockade(trapped, priority=0)  # the most blocked a path can be
+        self.consume(self.heard)
+        action = self.decide()
+        self._moving = isinstance(action, Move)
+        commands: list[Command] = [] if action is None else [action]
+        data = self.outbox.next_message(self.time)
+        if data is not None:
+            commands.append(Speak(VOICE, data))
+        return commands
+
+    def trace(self) -> dict[str, object] | None:
+        """This cycle's decision record for the run log (None when nothing to say)."""
+        return self._trace
+
+    # -- hooks -------------------------------------------------------------------------
+    def consume(self, heard: Sequence[tuple[EntityId, protocol.Message]]) -> None:
+        """Fold heard messages into what the agent knows."""
+        for _, message in heard:
+            if isinstance(message, protocol.CivilianMessage):
+                self.memory.hear_civilian(
+                    message.id, message.position, message.x, message.y,
+                    message.hp, message.damage, message.buriedness,
+                )
+
+    def decide(self) -> Command | None:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    # -- helpers -----------------------------------------------------------------------
+    @property
+    def position(self) -> EntityId:
+        assert self.me is not None
+        return self.me.position
+
+    @property
+    def point(self) -> tuple[float, float]:
+        assert self.me is not None
+        return (self.me.x, self.me.y)
+
+    @property
+    def stuck(self) -> bool:
+        """Moving, yet still in the same place for ``stuck_cycles`` cycles."""
+        return self._still_cycles >= self.config.stuck_cycles
+
+    def _update_stuck(self, me: HumanView) -> None:
+        point = (me.x, me.y)
+        if self._moving and self._last_point is not None and math.dist(point, self._last_point) < 1000:
+            self._still_cycles += 1
+        elif not self._moving:
+            pass
+        else:
+            self._still_cycles = 0
+        self._last_point = point
+
+    def trapped_in(self) -> BlockadeView | None:
+        """The blockade the agent stands inside (it cannot move: RCRS's traffic
+        simulator freezes it), from its own perception, or None."""
+        for view in self.memory.blockades_on(self.position):
+            if self.memory.blockade_distance(view.id, self.point) == 0.0:
+                return view
+        return None
+
+    def reset_stuck(self) -> None:
+        self._still_cycles = 0
+
+    def area_polygon(self, area_id: EntityId) -> Polygon:
+        poly = self._polygons.get(area_id)
+        if poly is None:
+            from shapely.geometry import Polygon
+
+            area = self.static_map.areas[area_id]
+            poly = Polygon([e.start for e in area.edges])
+            if not poly.is_valid:
+                poly = poly.buffer(0)
+            self._polygons[area_id] = poly
+        return poly
+
+    def move_to(self, target: EntityId, x: float | None = None, y: float | None = None) -> Move | None:
+        path = self.router.path(self.position, target)
+        if path is None:
+            return None
+        return Move(path, x, y)
+
+    def blocking_blockade(self, path: Sequence[EntityId]) -> BlockadeView | None:
+        """The known blockade most likely to be stopping a move along ``path``: the
+        nearest one on the agent's area or the next two areas of the path."""
+        areas = list(path[:3]) or [self.position]
+        best: tuple[float, BlockadeView] | None = None
+        for area in areas:
+            for view in self.memory.blockades_on(area):
+                d = self.memory.blockade_distance(view.id, self.point)
+                if best is None or d < best[0]:
+                    best = (d, view)
+        return None if best is None else best[1]
+
+    def travel(self, target: EntityId, x: float | None = None, y: float | None = None) -> Command:
+        """Walk toward area ``target``. When stuck, speak the blockade that stops
+        the agent (paper 5.3) and, if ``modeled.reroute_penalty_mm`` > 0, prefer
+        routes around its road for ``repeat_cycles`` cycles. A target it stays
+        stuck on ``give_up_after`` times is set aside (:meth:`unreachable`) for
+        ``give_up_cycles`` cycles, so the agent turns to another one meanwhile."""
+        self._refresh_penalties()
+        path = self.router.path(self.position, target)
+        if path is None:
+            return Rest()
+        if self.stuck:
+            blocker = self.blocking_blockade(path)
+            if blocker is not None:
+                self.announce_blockade(blocker, priority=0)
+                if self.config.reroute_penalty_mm > 0 and blocker.position != target:
+                    self._avoid[blocker.position] = self.time + self.config.repeat_cycles
+                    self._refresh_penalties()
+                    path = self.router.path(self.position, target) or path
+            self.reset_stuck()
+            count = self._stuck_on.get(target, 0) + 1
+            self._stuck_on[target] = count
+            if count >= self.config.give_up_after:
+                self._stuck_on.pop(target, None)
+                self._set_aside[target] = self.time + self.config.give_up_cycles
+        return Move(path, x, y)
+
+    def unreachable(self, area: EntityId) -> bool:
+        """Whether ``area`` is set aside for now (the agent kept getting stuck on
+        the way to it)."""
+        until = self._set_aside.get(area)
+        return until is not None and until >= self.time
+
+    def _refresh_penalties(self) -> None:
+        self._avoid = {
+            road: until
+            for road, until in self._avoid.items()
+            if until >= self.time and self.memory.blockades_on(road)
+        }
+        self.router.set_penalties({road: self.config.reroute_penalty_mm for road in self._avoid})
+
+    def search(self) -> Command:
+        """Look into the nearest building not yet searched (refuges aside): first in
+        the agent's own share of the map (:meth:`own_cluster`), then anywhere. A
+        building is searched once the agent stood in it or on a road at its door
+        (its inside is in sight through the door); the walk goes to that road."""
+        areas = self.static_map.areas
+        doors: dict[EntityId, list[EntityId]] = {}
+        mine = self.own_cluster()
+        for pass_ in (True, False):
+            for a in areas.values():
+                if a.kind in ("road", "hydrant", "refuge") or (pass_ and a.id not in mine):
+                    continue
+                if self.searched(a.id) or self.unreachable(a.id):
+                    continue
+                for n in a.neighbours:
+                    if areas[n].kind in ("road", "hydrant") and not self.unreachable(n):
+                        doors.setdefault(n, []).append(a.id)
+            if doors:
+                break
+        target = self.router.nearest(self.position, doors)
+        if target is None:
+            return Rest()
+        self._searching = tuple(doors[target])
+        return self.travel(target)
+
+    def searched(self, building: EntityId) -> bool:
+        return building in self._looked_into
+
+    def _look_into_buildings(self) -> None:
+        """Buildings whose door is within ``DOOR_SIGHT_MM`` of the agent (or that it
+        stands in) count as searched: their inside is in sight through the door."""
+        if self._doors is None:
+            import numpy as np
+
+            doors = []
+            for area in self.static_map.areas.values():
+                if area.kind in ("road", "hydrant"):
+                    continue
+                for edge in area.edges:
+                    if edge.neighbour is not None:
+                        doors.append((area.id, (edge.start[0] + edge.end[0]) / 2, (edge.start[1] + edge.end[1]) / 2))
+            self._doors = (np.array([d[0] for d in doors]), np.array([[d[1], d[2]] for d in doors]).reshape(-1, 2))
+        import numpy as np
+
+        ids, xy = self._doors
+        near = np.hypot(xy[:, 0] - self.point[0], xy[:, 1] - self.point[1]) <= DOOR_SIGHT_MM
+        self._looked_into.update(int(b) for b in ids[near])
+        self._looked_into.add(self.position)
+
+    def own_cluster(self) -> frozenset[EntityId]:
+        """The areas of this agent's share of the map: the agents of one kind split
+        the map by k-means (the agents' shared clustering, one seed for the whole
+        team so every agent computes the same split)."""
+        if self._cluster is None:
+            from rcrs_adapter.sim.agents.clustering import kmeans
+
+            clustering = kmeans(self.static_map, self.kind, seed=0)
+            self._cluster = clustering.areas(clustering.cluster_of(self.id))
+        return self._cluster
+
+    def follow_target(self, kinds: Sequence[str]) -> EntityId | None:
+        """The area of the nearest teammate of ``kinds`` seen in the last
+        ``repeat_cycles`` cycles, or None when one is already within half the voice
+        range (or none is known): where to wait to hear the team's messages."""
+        best: tuple[float, EntityId] | None = None
+        dist, _ = self.router.tree(self.position)
+        horizon = self.time - self.config.repeat_cycles
+        for view in self.memory.humans.values():
+            if view.kind not in kinds or view.id == self.id or view.position not in self.static_map.areas:
+                continue
+            if self.memory.last_seen.get(view.id, -1) < horizon or view.id in self.memory.missing:
+                continue
+            if math.hypot(view.x - self.point[0], view.y - self.point[1]) <= self.voice_range_mm / 2:
+                return None
+            d = dist.get(view.position)
+            if d is not None and not self.unreachable(view.position) and (best is None or (d, view.position) < best):
+                best = (d, view.position)
+        return None if best is None else best[1]
+
+    def announce_blockade(self, view: BlockadeView, *, priority: int = 0) -> None:
+        self.outbox.announce(
+            protocol.BlockadeMessage(view.id, view.position, int(view.x), int(view.y), int(view.repair_cost)),
+            priority=priority,
+            now=self.time,
+        )
+
+    def announce_civilian(self, view: HumanView, *, priority: int, repeats: int = 1_000_000) -> None:
+        self.outbox.announce(
+            protocol.CivilianMessage(
+                view.id, view.position, int(view.x), int(view.y),
+                max(0, min(10000, int(view.hp))), max(0, min(0xFFFF, int(view.damage))),
+                max(0, min(0xFFFF, int(view.buriedness))),
+            ),
+            priority=priority,
+            now=self.time,
+            repeats=repeats,
+        )
+
+
+def nearest_by_distance(point: tuple[float, float], items: Iterable[tuple[EntityId, float, float]]) -> EntityId | None:
+    best = min(((math.hypot(x - point[0], y - point[1]), i) for i, x, y in items), default=None)
+    return None if best is None else best[1]

@@ -1,0 +1,335 @@
+"""The modeled Police Force (paper section 5.1, Fig. 6).
+
+Every cycle the PF
+
+1. gathers candidate blockades from the three sources of SPEC section 7:
+   ``heard`` (blockade announcements heard this cycle), ``shared`` (every
+   announcement heard so far whose blockade it has not seen cleared: its memory of
+   the team's requests) and ``own-road`` (blockades on the road it stands on);
+2. works out each candidate's QCD (:func:`rcrs_adapter.modeled.template.qcd`):
+   "near" trapped civilians means within ``near_distance_mm`` of the outline of a
+   building holding a known buried civilian; "near" trapped agents means within
+   that distance of a rescue agent it sees standing inside a blockade, or of a
+   blockade an AT or FB announced (the speaker reports its own way blocked);
+3. instantiates the TAEMS template with one method per candidate and schedules it
+   with DTC (:meth:`PFTemplate.choose`): the chosen method's blockade is the
+   high-level target of the cycle;
+4. turns the target into a command: ``Clear`` when in range; otherwise a ``Move``
+   toward it, clearing on the way whatever of its own perception blocks the route
+   (the low-level targets: ``ClearArea`` toward the next waypoint by default).
+
+With no candidate it explores: first the roads around buildings holding known
+buried civilians, then the nearest road it has not seen.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from rcrs_adapter.modeled import protocol
+from rcrs_adapter.modeled.base import AGENT_RADIUS_MM, ModeledAgent
+from rcrs_adapter.modeled.template import Candidate, PFTemplate
+from rcrs_adapter.sim.api import BlockadeView, Clear, ClearArea, Command, EntityId, Move, Rest, StaticMap
+
+__all__ = ["PoliceForce"]
+
+_TEMPLATES: dict[str, PFTemplate] = {}
+
+
+def _template(path: str) -> PFTemplate:
+    # Parsing is per agent in the paper; the parsed template is immutable, so agents
+    # of one process share it (the parse is what the paper does once at start).
+    if path not in _TEMPLATES:
+        _TEMPLATES[path] = PFTemplate.load(path or None)
+    return _TEMPLATES[path]
+
+
+class PoliceForce(ModeledAgent):
+    kind = "police"
+
+    def __init__(self, agent_id: EntityId, static_map: StaticMap, seed: int) -> None:
+        super().__init__(agent_id, static_map, seed)
+        self.template = _template(self.config.template)
+        #: blockade id -> (first heard, sender kinds) of every announcement heard
+        self.requests: dict[EntityId, set[str]] = {}
+        self.target: EntityId | None = None
+        self._heard_now: set[EntityId] = set()
+        #: road -> last cycle the PF stood on it; building -> when it learnt of a
+        #: buried civilian there
+        self._stood_on: dict[EntityId, int] = {}
+        self._learnt: dict[EntityId, int] = {}
+        self._free_cache: dict[EntityId, tuple[tuple, list]] = {}
+        #: the blockade the last ClearArea cut toward, with its repair cost then
+        self._last_lane: dict[EntityId, int] = {}
+
+    # -- what was heard ----------------------------------------------------------------
+    def consume(self, heard: Sequence[tuple[EntityId, protocol.Message]]) -> None:
+        super().consume(heard)
+        self._heard_now = set()
+        for sender, message in heard:
+            if isinstance(message, protocol.BlockadeMessage):
+                if self.memory.hear_blockade(message.id, message.position, message.x, message.y, message.repair_cost):
+                    self._heard_now.add(message.id)
+                    self.requests.setdefault(message.id, set()).add(self.static_map.agents.get(sender, "?"))
+
+    # -- the three sources and the QCD facts --------------------------------------------
+    def candidates(self) -> list[Candidate]:
+        memory = self.memory
+        sources: dict[EntityId, list[str]] = {}
+        for bid in sorted(self._heard_now):
+            sources.setdefault(bid, []).append("heard")
+        for bid in sorted(self.requests):
+            if bid in memory.gone:
+                continue
+            sources.setdefault(bid, []).append("shared")
+        if self.static_map.areas[self.position].kind in ("road", "hydrant"):
+            for view in sorted(memory.blockades_on(self.position), key=lambda v: v.id):
+                sources.setdefault(view.id, []).append("own-road")
+        if not sources:
+            return []
+        civilian_areas = self._trapped_civilian_areas()
+        agent_points = self._trapped_agent_points()
+        dist, _ = self.router.tree(self.position)
+        out = []
+        for bid, srcs in sources.items():
+            view = memory.blockade(bid)
+            if view is None or (view.position != self.position and self.unreachable(view.position)):
+                continue
+            if view.position == self.position:
+                travel = math.hypot(view.x - self.point[0], view.y - self.point[1])
+            else:
+                to_road = dist.get(view.position)
+                if to_road is None:
+                    continue  # not reachable on the map graph
+                road = self.static_map.areas[view.position]
+                travel = to_road + math.hypot(view.x - road.x, view.y - road.y)
+            out.append(
+                Candidate(
+                    bid,
+                    repair_cost=int(view.repair_cost),
+                    travel_m=travel / 1000.0,
+                    near_civilian=self._near_areas(bid, civilian_areas),
+                    near_agent=self._near_points(bid, agent_points),
+                    sources=tuple(dict.fromkeys(srcs)),
+                    road=view.position,
+                    x=view.x,
+                    y=view.y,
+                )
+            )
+        return out
+
+    def _trapped_civilian_areas(self) -> list[EntityId]:
+        areas = set()
+        for civ in self.memory.civilians():
+            if civ.hp > 0 and civ.buriedness > 0 and civ.position in self.static_map.areas:
+                areas.add(civ.position)
+        return sorted(areas)
+
+    def _trapped_agent_points(self) -> list[tuple[float, float]]:
+        points: list[tuple[float, float]] = []
+        for view in self.memory.humans.values():
+            if view.kind == "civilian" or view.id == self.id or not self.memory.seen_now(view.id):
+                continue
+            if any(self.memory.blockade_distance(b.id, (view.x, view.y)) <= AGENT_RADIUS_MM
+                   for b in self.memory.blockades_on(view.position)):
+                points.append((view.x, view.y))
+        kinds = set(self.config.trapped_agent_kinds)
+        for bid, senders in self.requests.items():
+            view = self.memory.blockade(bid)
+            if view is not None and senders & kinds:
+                points.append((view.x, view.y))
+        return points
+
+    def _near_areas(self, bid: EntityId, areas: list[EntityId]) -> bool:
+        if not areas:
+            return False
+        from shapely.geometry import Point
+
+        poly = self.memory.blockade_polygon(bid)
+        view = self.memory.blockade(bid)
+        shape = poly if poly is not None else Point(view.x, view.y)  # type: ignore[union-attr]
+        return any(shape.distance(self.area_polygon(a)) <= self.config.near_distance_mm for a in areas)
+
+    def _near_points(self, bid: EntityId, points: list[tuple[float, float]]) -> bool:
+        return any(self.memory.blockade_distance(bid, p) <= self.config.near_distance_mm for p in points)
+
+    # -- the decision ------------------------------------------------------------------
+    def decide(self) -> Command | None:
+        self._stood_on[self.position] = self.time
+        for area in self._trapped_civilian_areas():
+            self._learnt.setdefault(area, self.time)
+        candidates = self.candidates()
+        choice = self.template.choose(candidates, self.config, repair_rate=self.repair_rate)
+        record: dict[str, object] = {"time": self.time, "agent": self.id, "position": self.position}
+        if choice is None:
+            record.update(candidates=[], chosen=None)
+            self.target = None
+            action = self._idle()
+        else:
+            record.update(choice.trace(candidates))
+            self.target = choice.candidate.blockade
+            action = self._pursue(choice.candidate)
+        record["action"] = type(action).__name__ if action is not None else None
+        self._trace = record
+        return action
+
+    def _pursue(self, target: Candidate) -> Command:
+        view = self.memory.blockade(target.blockade)
+        assert view is not None
+        if self.memory.blockade_distance(view.id, self.point) < self.clear_reach:
+            self.reset_stuck()
+            return Clear(view.id)
+        path = self.router.path(self.position, view.position)
+        if path is None:
+            return Rest()
+        obstacle = self._obstacle(path, view)
+        if obstacle is not None:
+            return obstacle
+        if self.stuck:  # nothing it saw explains it: after a few tries, set the road aside
+            self.reset_stuck()
+            count = self._stuck_on.get(view.position, 0) + 1
+            self._stuck_on[view.position] = count
+            if count >= self.config.give_up_after:
+                self._stuck_on.pop(view.position, None)
+                self._set_aside[view.position] = self.time + self.config.give_up_cycles
+        return Move(path, view.x, view.y)
+
+    def _obstacle(self, path: tuple[EntityId, ...], target: BlockadeView | None) -> Command | None:
+        """A low-level clear for what blocks the next steps of ``path``, or None."""
+        blocked = self._first_blocked(path)
+        if blocked is None and self.stuck:  # stuck without seeing why: the nearest one
+            blocker = self.blocking_blockade(path)
+            blocked = None if blocker is None else (0, blocker, None)
+        if blocked is None:
+            return None
+        _, blocker, edge_point = blocked
+        if self.memory.blockade_distance(blocker.id, self.point) >= self.clear_reach:
+            return None  # walk closer first
+        self.reset_stuck()
+        # ClearArea opens a lane toward the edge to pass; if the last one did not
+        # shrink this blockade (it lies beside the lane), clear it outright.
+        progress = self._last_lane.get(blocker.id)
+        self._last_lane = {}
+        if self.config.low_level_clear == "full" or edge_point is None or (
+            progress is not None and blocker.repair_cost >= progress
+        ):
+            return Clear(blocker.id)
+        self._last_lane = {blocker.id: blocker.repair_cost}
+        return ClearArea(*edge_point)
+
+    def _free_space(self, area_id: EntityId):  # noqa: ANN202
+        """The perceived free space of a road for an agent (the movement rule of
+        the simulator's traffic model, applied to what the PF saw): the road shrunk
+        by the agent radius minus the blockades grown by it; None when no blockade
+        with a seen outline is known there."""
+        views = [v for v in self.memory.blockades_on(area_id) if self.memory.blockade_polygon(v.id) is not None]
+        if not views:
+            return None
+        key = tuple((v.id, v.repair_cost, v.x, v.y) for v in views)
+        cached = self._free_cache.get(area_id)
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        import shapely
+
+        polys = [self.memory.blockade_polygon(v.id) for v in views]
+        eroded = self.area_polygon(area_id).buffer(-AGENT_RADIUS_MM, quad_segs=4)
+        grown = shapely.union_all([p.buffer(AGENT_RADIUS_MM, quad_segs=4) for p in polys])
+        parts = [p for p in shapely.get_parts(eroded.difference(grown)) if p.area > 0]
+        self._free_cache[area_id] = (key, parts)
+        return parts
+
+    def _first_blocked(
+        self, path: tuple[EntityId, ...], lookahead: int = 3
+    ) -> tuple[int, BlockadeView, tuple[float, float] | None] | None:
+        """Where the next ``lookahead`` steps of ``path`` are blocked by what the PF
+        has seen: (index in path, the blockade to clear, the edge point to cut a
+        lane toward), or None when the way looks open."""
+        from shapely.geometry import LineString, Point
+
+        reach = AGENT_RADIUS_MM + 50.0
+        comps = self._free_space(path[0])
+        comp = None
+        if comps is not None:
+            here = Point(self.point)
+            near = [c for c in comps if c.distance(here) <= reach]
+            if not near:
+                return self._blocker(path, 0, None)
+            comp = min(near, key=lambda c: c.distance(here))
+        for i, (area_id, following) in enumerate(zip(path[:lookahead], path[1 : lookahead + 1])):
+            edge = _edge_between(self.static_map, area_id, following)
+            if edge is None:
+                return None
+            line = LineString([edge.start, edge.end])
+            mid = ((edge.start[0] + edge.end[0]) / 2, (edge.start[1] + edge.end[1]) / 2)
+            if comp is not None and comp.distance(line) > reach:
+                return self._blocker(path, i, mid)
+            next_comps = self._free_space(following)
+            if next_comps is None:
+                comp = None
+                continue
+            entering = [c for c in next_comps if c.distance(line) <= reach]
+            if not entering:
+                return self._blocker(path, i + 1, mid)
+            comp = min(entering, key=lambda c: c.distance(Point(mid)))
+        return None
+
+    def _blocker(
+        self, path: tuple[EntityId, ...], index: int, point: tuple[float, float] | None
+    ) -> tuple[int, BlockadeView, tuple[float, float] | None] | None:
+        views = self.memory.blockades_on(path[index])
+        if not views:
+            return None
+        ref = point if point is not None else self.point
+        nearest = min(views, key=lambda v: (self.memory.blockade_distance(v.id, ref), v.id))
+        return index, nearest, point
+
+    def _idle(self) -> Command:
+        if self.config.idle == "rest":
+            return Rest()
+        target = None
+        if self.config.idle == "follow":
+            target = self._civilian_target() or self.follow_target(("fire", "ambulance"))
+        if target is None:
+            target = self._explore_target()
+        if target is None:
+            return Rest()
+        path = self.router.path(self.position, target)
+        if path is None:
+            return Rest()
+        obstacle = self._obstacle(path, None)
+        if obstacle is not None:
+            return obstacle
+        if self.stuck:
+            self.reset_stuck()
+            self._set_aside[target] = self.time + self.config.give_up_cycles
+        return Move(path)
+
+    def _civilian_target(self) -> EntityId | None:
+        """The nearest road next to a building holding a known buried civilian that
+        the PF has not stood on since it learnt of the civilian: there its own-road
+        candidates are the blockades near the civilian (quality x3)."""
+        roads = set()
+        areas = self.static_map.areas
+        for area in self._trapped_civilian_areas():
+            for n in areas[area].neighbours:
+                if areas[n].kind in ("road", "hydrant") and not self.unreachable(n):
+                    if self._stood_on.get(n, -1) < self._learnt.get(area, 0):
+                        roads.add(n)
+        return self.router.nearest(self.position, roads)
+
+    def _explore_target(self) -> EntityId | None:
+        seen = self.memory.road_blockades  # roads seen at least once
+        roads = [
+            a.id for a in self.static_map.areas.values()
+            if a.kind in ("road", "hydrant") and a.id not in seen and a.id not in self.memory.visited
+            and not self.unreachable(a.id)
+        ]
+        return self.router.nearest(self.position, roads)
+
+
+def _edge_between(static_map: StaticMap, a: EntityId, b: EntityId):  # noqa: ANN202
+    for edge in static_map.areas[a].edges:
+        if edge.neighbour == b:
+            return edge
+    return None

@@ -1,0 +1,124 @@
+"""The modeled agents on hand-made maps: the PF's three candidate sources and QCD,
+its commands, the AT/FB voice protocol."""
+
+from __future__ import annotations
+
+from rcrs_adapter.modeled import factory, protocol
+from rcrs_adapter.modeled.at import AmbulanceTeam
+from rcrs_adapter.modeled.fb import FireBrigade
+from rcrs_adapter.modeled.pf import PoliceForce
+from rcrs_adapter.sim.api import Clear, HumanView, Load, Move, Rescue, Speak, Unload
+
+from tests.adapter._maps import blockade, chain_map, heard, me, obs, road_view
+
+SMAP = chain_map()
+
+
+def cands_by_id(pf):
+    return {c.blockade: c for c in pf.candidates()}
+
+
+def spoken(commands):
+    return [protocol.decode(c.data) for c in commands if isinstance(c, Speak)]
+
+
+def test_factory_builds_each_kind():
+    assert isinstance(factory(100, "police", SMAP, 1), PoliceForce)
+    assert isinstance(factory(101, "ambulance", SMAP, 1), AmbulanceTeam)
+    assert isinstance(factory(102, "fire", SMAP, 1), FireBrigade)
+
+
+def test_three_sources():
+    pf = PoliceForce(100, SMAP, 0)
+    own = blockade(500, 1, 15000, 4000, cost=20)
+    far = protocol.encode(protocol.BlockadeMessage(501, 3, 50000, 4000, 45))
+    pf.act(obs(3, me(100, "police", 1, 5000, 4000), road_view(1, own), own, heard=[heard(101, far)]))
+    c = cands_by_id(pf)
+    assert c[500].sources == ("own-road",)
+    assert c[501].sources == ("heard", "shared")
+    # next cycle: not heard again, still in the shared space
+    pf.act(obs(4, me(100, "police", 1, 5000, 4000)))
+    assert cands_by_id(pf)[501].sources == ("shared",)
+    # seen cleared: gone from the shared space
+    pf.act(obs(5, me(100, "police", 1, 5000, 4000), road_view(3), deleted=[501]))
+    assert 501 not in cands_by_id(pf)
+
+
+def test_qcd_facts_near_civilian_and_trapped_agent():
+    pf = PoliceForce(100, SMAP, 0)
+    by_door = blockade(600, 2, 30000, 6000)  # 2 m from building 10, which holds a buried civilian
+    civ = HumanView(900, "civilian", 10, 30000, 14000, 8000, 50, 30)
+    msg = protocol.encode(protocol.BlockadeMessage(601, 3, 50000, 4000, 16))
+    pf.act(obs(3, me(100, "police", 2, 25000, 4000), road_view(2, by_door), by_door, civ, heard=[heard(101, msg)]))
+    c = cands_by_id(pf)
+    assert c[600].near_civilian and not c[600].near_agent
+    assert c[601].near_agent  # the ambulance that spoke it is stuck behind it
+    trace = pf.trace()
+    q = {x["blockade"]: x for x in trace["candidates"]}
+    assert q[600]["quality"] == 30.0 and q[600]["duration"] == 2.0
+    assert q[601]["quality"] == 20.0 and q[601]["duration"] == 2.0
+    assert q[600]["cost"] < q[601]["cost"]
+    assert trace["chosen"]["blockade"] == 600  # quality weighs most
+    assert 0 < trace["chosen"]["goodness"] <= 1
+
+
+def test_both_factors_give_six():
+    pf = PoliceForce(100, SMAP, 0)
+    b = blockade(600, 2, 30000, 6000)
+    civ = HumanView(900, "civilian", 10, 30000, 14000, 8000, 50, 30)
+    msg = protocol.encode(protocol.BlockadeMessage(600, 2, 30000, 6000, 30))
+    pf.act(obs(3, me(100, "police", 2, 25000, 4000), road_view(2, b), b, civ, heard=[heard(102, msg)]))
+    assert pf.trace()["candidates"][0]["quality"] == 60.0
+
+
+def test_clears_target_in_range_moves_toward_one_out_of_range():
+    pf = PoliceForce(100, SMAP, 0)
+    near = blockade(700, 1, 8000, 4000)
+    cmds = pf.act(obs(3, me(100, "police", 1, 4000, 4000), road_view(1, near), near))
+    assert cmds[0] == Clear(700)
+    pf = PoliceForce(100, SMAP, 0)
+    msg = protocol.encode(protocol.BlockadeMessage(701, 4, 70000, 4000, 10))
+    cmds = pf.act(obs(3, me(100, "police", 1, 4000, 4000), road_view(1), heard=[heard(101, msg)]))
+    assert isinstance(cmds[0], Move) and cmds[0].path == (1, 2, 3, 4)
+
+
+def test_trapped_agent_speaks_its_blockade():
+    at = AmbulanceTeam(101, SMAP, 0)
+    around = blockade(800, 1, 5000, 4000, half=2000)
+    cmds = at.act(obs(3, me(101, "ambulance", 1, 5000, 4000), road_view(1, around), around))
+    (msg,) = spoken(cmds)
+    assert msg == protocol.BlockadeMessage(800, 1, 5000, 4000, 30)
+
+
+def test_fire_brigade_digs_then_announces_the_rescued_civilian():
+    fb = FireBrigade(102, SMAP, 0)
+    civ = HumanView(900, "civilian", 10, 30000, 14000, 8000, 50, 2)
+    cmds = fb.act(obs(3, me(102, "fire", 10, 30000, 12000), civ))
+    assert cmds[0] == Rescue(900)
+    assert spoken(cmds)[0].buriedness == 2  # a buried civilian in sight: for the ATs
+    dug = HumanView(900, "civilian", 10, 30000, 14000, 8000, 50, 0)
+    cmds = fb.act(obs(4, me(102, "fire", 10, 30000, 12000), dug))
+    assert not any(isinstance(c, Rescue) for c in cmds)
+    (msg,) = spoken(cmds)
+    assert msg.id == 900 and msg.buriedness == 0 and msg.position == 10
+
+
+def test_ambulance_acts_on_what_it_hears_and_carries_to_the_refuge():
+    at = AmbulanceTeam(101, SMAP, 0)
+    rescued = protocol.encode(protocol.CivilianMessage(900, 10, 30000, 14000, 8000, 50, 0))
+    cmds = at.act(obs(3, me(101, "ambulance", 1, 5000, 4000), heard=[heard(102, rescued)]))
+    assert isinstance(cmds[0], Move) and cmds[0].path == (1, 2, 10)
+    civ = HumanView(900, "civilian", 10, 30000, 14000, 8000, 50, 0)
+    cmds = at.act(obs(4, me(101, "ambulance", 10, 30000, 12000), civ))
+    assert cmds[0] == Load(900)
+    carried = HumanView(900, "civilian", 101, 30000, 12000, 8000, 50, 0)
+    cmds = at.act(obs(5, me(101, "ambulance", 10, 30000, 12000), carried))
+    assert isinstance(cmds[0], Move) and cmds[0].path[-1] == 20
+    cmds = at.act(obs(6, me(101, "ambulance", 20, 70000, 14000), carried))
+    assert cmds[0] == Unload()
+
+
+def test_noise_and_foreign_messages_are_ignored():
+    pf = PoliceForce(100, SMAP, 0)
+    pf.act(obs(3, me(100, "police", 1, 5000, 4000), heard=[heard(101, b""), heard(900, b"help"), heard(101, b"\x54\x01\x02")]))
+    assert pf.candidates() == []

@@ -1,0 +1,99 @@
+"""The experiments end to end on short horizons, the CLI, and a real Dask cluster."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from rcrs_adapter.experiments import OWN_SEED, experiment_runs, run_experiment
+from rcrs_adapter.sweep import RunSpec, executor, run_sweep
+
+from tests.conftest import EXAMPLES, ROOT
+
+SCEN = EXAMPLES / "scenarios"
+
+
+def test_experiment_runs_cover_both_teams_seeds_and_own_seed():
+    runs = experiment_runs("scores", seeds=3)
+    assert len(runs) == 4 * 2 * (3 + 1)
+    own = [r for r in runs if r.replicate == OWN_SEED]
+    assert {r.run_seed for r in own} == {1}
+    seeded = [r for r in runs if r.scenario_name == "score-1" and r.replicate == 2]
+    assert len({r.run_seed for r in seeded}) == 1  # both teams face the same world
+    robust = experiment_runs("robustness", seeds=2)
+    assert {r.cycles for r in robust} == {500}
+
+
+def test_scores_experiment_writes_rows_table_figure(tmp_path):
+    summary = run_experiment("scores", seeds=1, out=tmp_path, cycles=8)
+    names = [c["name"] for c in summary["configurations"]]
+    assert names == ["score-1", "score-2", "score-3", "score-4"]
+    c = summary["configurations"][0]
+    for agents in ("default", "modeled"):
+        assert set(c[agents]) >= {"mean", "ci95", "runs"}
+        assert c[agents]["runs"] == 1
+    assert "improvement" in c and c["paper"]["default"] == 8.889
+    rows = [json.loads(line) for line in (tmp_path / "rows.jsonl").read_text().splitlines()]
+    assert len(rows) == 16
+    assert (tmp_path / "table.csv").read_text().startswith("configuration,agents,mean")
+    assert (tmp_path / "figure.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # resuming runs nothing new and gives the same summary
+    again = run_experiment("scores", seeds=1, out=tmp_path, cycles=8)
+    assert again == summary
+    assert len((tmp_path / "rows.jsonl").read_text().splitlines()) == 16
+
+
+def test_robustness_summary_shape(tmp_path):
+    summary = run_experiment("robustness", seeds=1, out=tmp_path, cycles=6)
+    for agents in ("default", "modeled"):
+        m = summary["agents"][agents]["first_civilian"]
+        assert set(m) >= {"mean", "ci95", "cv", "runs", "never_reached"}
+
+
+def _rcrs(*args, cwd=ROOT):
+    return subprocess.run([sys.executable, "-m", "rcrs_adapter", *args], capture_output=True, text=True, cwd=cwd,
+                          timeout=300)
+
+
+def test_cli_experiment_json(tmp_path):
+    res = _rcrs("experiment", "scores", "--seeds", "1", "--cycles", "5", "--format", "json", "--out", str(tmp_path))
+    assert res.returncode == 0, res.stderr
+    data = json.loads(res.stdout)
+    assert {c["name"] for c in data["configurations"]} == {"score-1", "score-2", "score-3", "score-4"}
+    bad = _rcrs("experiment", "scores", "--seeds", "1", "--scenarios", str(tmp_path / "nowhere"))
+    assert bad.returncode == 1 and bad.stderr.count("\n") == 1
+    assert _rcrs("experiment", "nothing").returncode == 2
+
+
+def test_cli_sweep_resumes(tmp_path):
+    spec = tmp_path / "s.toml"
+    spec.write_text(
+        f'scenarios = ["{SCEN / "score-1"}"]\nagents = ["null", "modeled"]\nreplicates = 2\ncycles = 5\n'
+    )
+    out = tmp_path / "r.jsonl"
+    first = _rcrs("sweep", str(spec), "--out", str(out))
+    assert first.returncode == 0, first.stderr
+    assert len(out.read_text().splitlines()) == 4
+    second = _rcrs("sweep", str(spec), "--out", str(out), "--workers", "2")
+    assert second.returncode == 0 and "0 run now" in second.stdout
+    assert len(out.read_text().splitlines()) == 4
+
+
+def _strip(rows):
+    return [{k: v for k, v in r.items() if k != "wall_s"} for r in rows]
+
+
+def test_dask_local_cluster_gives_the_serial_rows(tmp_path):
+    pytest.importorskip("distributed")
+    runs = [RunSpec(str(SCEN / "score-1"), a, rep, cycles=6) for a in ("default", "modeled") for rep in range(2)]
+    serial = run_sweep(runs)
+    with executor(dask_local=2) as ex:
+        from distributed.cfexecutor import ClientExecutor
+
+        assert isinstance(ex, ClientExecutor)
+        on_dask = run_sweep(runs, executor=ex, out=tmp_path / "d.jsonl")
+    assert _strip(on_dask) == _strip(serial)
+    assert len((tmp_path / "d.jsonl").read_text().splitlines()) == 4
