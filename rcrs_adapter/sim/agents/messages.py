@@ -114,10 +114,6 @@ class Priority(IntEnum):
     HIGH = 2
 
 
-def _priority() -> Priority:
-    return field(default=Priority.NORMAL, compare=False)  # type: ignore[return-value]
-
-
 # (field name, bits, optional)
 _Layout = tuple[tuple[str, int, bool], ...]
 _HUMAN: _Layout = (
@@ -127,20 +123,33 @@ _HUMAN: _Layout = (
     ("damage", 14, True),
     ("position", 32, True),
 )
+_AGENT: _Layout = _HUMAN + (("target", 32, True), ("action", 4, False))
 
 
 @dataclass(frozen=True)
-class MessageAmbulanceTeam:
+class _HumanMessage:
+    """The fields every human message carries; ``priority`` only orders sending."""
+
     agent: int
     hp: int | None = None
     buriedness: int | None = None
     damage: int | None = None
     position: int | None = None
+    priority: Priority = field(default=Priority.NORMAL, compare=False, kw_only=True)
+
+
+@dataclass(frozen=True)
+class _AgentMessage(_HumanMessage):
+    """A platoon agent's state and what it is doing (``action``, on ``target``)."""
+
     target: int | None = None
-    action: int = AT_REST
-    priority: Priority = _priority()
+    action: int = 0
+
+
+@dataclass(frozen=True)
+class MessageAmbulanceTeam(_AgentMessage):
     INDEX: ClassVar[int] = 1
-    LAYOUT: ClassVar[_Layout] = _HUMAN + (("target", 32, True), ("action", 4, False))
+    LAYOUT: ClassVar[_Layout] = _AGENT
     ADDRESSEES: ClassVar[tuple[str, ...]] = ("ambulance", "police")
 
 
@@ -150,7 +159,7 @@ class MessageBuilding:
     brokenness: int | None = None
     fieryness: int | None = None
     temperature: int | None = None
-    priority: Priority = _priority()
+    priority: Priority = field(default=Priority.NORMAL, compare=False, kw_only=True)
     INDEX: ClassVar[int] = 2
     LAYOUT: ClassVar[_Layout] = (
         ("building", 32, False),
@@ -162,46 +171,24 @@ class MessageBuilding:
 
 
 @dataclass(frozen=True)
-class MessageCivilian:
-    agent: int
-    hp: int | None = None
-    buriedness: int | None = None
-    damage: int | None = None
-    position: int | None = None
-    priority: Priority = _priority()
+class MessageCivilian(_HumanMessage):
     INDEX: ClassVar[int] = 3
     LAYOUT: ClassVar[_Layout] = _HUMAN
     ADDRESSEES: ClassVar[tuple[str, ...]] = ("ambulance",)
 
 
 @dataclass(frozen=True)
-class MessageFireBrigade:
-    agent: int
-    hp: int | None = None
-    buriedness: int | None = None
-    damage: int | None = None
-    position: int | None = None
-    target: int | None = None
-    action: int = FB_REST
+class MessageFireBrigade(_AgentMessage):
     water: int | None = None
-    priority: Priority = _priority()
     INDEX: ClassVar[int] = 4
-    LAYOUT: ClassVar[_Layout] = _HUMAN + (("target", 32, True), ("action", 4, False), ("water", 32, True))
+    LAYOUT: ClassVar[_Layout] = _AGENT + (("water", 32, True),)
     ADDRESSEES: ClassVar[tuple[str, ...]] = ("fire", "ambulance", "police")
 
 
 @dataclass(frozen=True)
-class MessagePoliceForce:
-    agent: int
-    hp: int | None = None
-    buriedness: int | None = None
-    damage: int | None = None
-    position: int | None = None
-    target: int | None = None
-    action: int = PF_REST
-    priority: Priority = _priority()
+class MessagePoliceForce(_AgentMessage):
     INDEX: ClassVar[int] = 5
-    LAYOUT: ClassVar[_Layout] = _HUMAN + (("target", 32, True), ("action", 4, False))
+    LAYOUT: ClassVar[_Layout] = _AGENT
     ADDRESSEES: ClassVar[tuple[str, ...]] = ("ambulance", "police")
 
 
@@ -213,7 +200,7 @@ class MessageRoad:
     blockade_x: int | None = None
     blockade_y: int | None = None
     passable: bool | None = None
-    priority: Priority = _priority()
+    priority: Priority = field(default=Priority.NORMAL, compare=False, kw_only=True)
     INDEX: ClassVar[int] = 6
     LAYOUT: ClassVar[_Layout] = (
         ("road", 32, False),
@@ -233,7 +220,7 @@ class CommandPolice:
     to: int | None = None
     target: int | None = None
     action: int = CLEAR_REQUEST
-    priority: Priority = _priority()
+    priority: Priority = field(default=Priority.NORMAL, compare=False, kw_only=True)
     INDEX: ClassVar[int] = 9
     LAYOUT: ClassVar[_Layout] = (("to", 32, True), ("target", 32, True), ("action", 4, False))
     ADDRESSEES: ClassVar[tuple[str, ...]] = ("police",)

@@ -286,33 +286,9 @@ class ExtActionClear:
             mid_x, mid_y = _mid(edge)
             if self._crosses_area(ax, ay, mid_x, mid_y, position):
                 return self._intersect_edge_action(ax, ay, mid_x, mid_y, position)
-            action_clear: ClearAction | None = None
-            action_move: Command | None = None
-            clear_x, clear_y, start_x, start_y = self._clear_strip(ax, ay, mid_x, mid_y)
-            for blockade in world.blockades_on(position.id):
-                if not blockade.apexes:
-                    continue
-                if segment_crosses_polygon(start_x, start_y, mid_x, mid_y, blockade.apexes):
-                    if segment_crosses_polygon(start_x, start_y, clear_x, clear_y, blockade.apexes):
-                        if action_clear is None:
-                            action_clear = ClearAction(blockade.id, clear_x, clear_y)
-                            if _equals_point(self.old_clear[0], self.old_clear[1], clear_x, clear_y):
-                                if self.count >= FORCED_MOVE:
-                                    self.count = 0
-                                    return agent.move((position.id,), clear_x, clear_y)
-                                self.count += 1
-                            self.old_clear = (clear_x, clear_y)
-                        else:
-                            another = world.blockades.get(action_clear.target)
-                            if another is not None and polygons_touch(blockade.apexes, another.apexes):
-                                return ClearAction(another.id)
-                            return action_clear
-                    elif action_move is None:
-                        action_move = agent.move((position.id,), mid_x, mid_y)
-            if action_clear is not None:
-                return action_clear
-            if action_move is not None:
-                return action_move
+            action = self._clear_toward(position, ax, ay, mid_x, mid_y, loop_guard=True)
+            if action is not None:
+                return action
         if target.kind in ROAD_KINDS:
             if not world.road_blockades.get(target.id):
                 return agent.move((position.id, target.id))
@@ -321,14 +297,9 @@ class ExtActionClear:
             if nearest is not None and nearest[1] < self.clear_distance:
                 clear_blockade, _, cx, cy = nearest
                 clear_x, clear_y, _, _ = self._clear_strip(ax, ay, cx, cy)
-                if _equals_point(self.old_clear[0], self.old_clear[1], clear_x, clear_y):
-                    if self.count >= FORCED_MOVE:
-                        self.count = 0
-                        # ADF's path here is the target road alone
-                        return agent.move((target.id,), clear_x, clear_y)
-                    self.count += 1
-                self.old_clear = (clear_x, clear_y)
-                return ClearAction(clear_blockade.id, clear_x, clear_y)
+                # ADF's forced move here has the target road alone for a path
+                forced = self._loop_guard(clear_x, clear_y, target.id)
+                return forced if forced is not None else ClearAction(clear_blockade.id, clear_x, clear_y)
         return agent.move((position.id, target.id))
 
     def _intersect_edge_action(
@@ -348,31 +319,58 @@ class ExtActionClear:
             bx, by = best
             if road.id not in world.road_blockades:
                 return self.agent.move((road.id,), java_int(bx), java_int(by))
-            action_clear: ClearAction | None = None
-            action_move: Command | None = None
-            clear_x, clear_y, start_x, start_y = self._clear_strip(ax, ay, bx, by)
-            for blockade in world.blockades_on(road.id):
-                if not blockade.apexes:
-                    continue
-                if segment_crosses_polygon(start_x, start_y, bx, by, blockade.apexes):
-                    if segment_crosses_polygon(start_x, start_y, clear_x, clear_y, blockade.apexes):
-                        if action_clear is None:
-                            action_clear = ClearAction(blockade.id, clear_x, clear_y)
-                        else:
-                            another = world.blockades.get(action_clear.target)
-                            if another is not None and polygons_touch(blockade.apexes, another.apexes):
-                                return ClearAction(another.id)
-                            return action_clear
-                    elif action_move is None:
-                        action_move = self.agent.move((road.id,), java_int(bx), java_int(by))
-            if action_clear is not None:
-                return action_clear
-            if action_move is not None:
-                return action_move
+            action = self._clear_toward(road, ax, ay, bx, by, loop_guard=False)
+            if action is not None:
+                return action
         action = self._area_clear_action(road)
         if action is None:
             action = self.agent.move((road.id,), java_int(px), java_int(py))
         return action
+
+    def _clear_toward(
+        self, road: StaticArea, ax: float, ay: float, px: float, py: float, *, loop_guard: bool
+    ) -> Command | ClearAction | None:
+        """The loop ADF runs toward an edge midpoint and toward a move point: clear the
+        first blockade on ``road`` that lies across the way to (px, py) and that the
+        strip would reach (the nearer of two touching ones with ``Clear``); a blockade
+        across the way but out of the strip's reach: walk to (px, py); none: None.
+        Toward an edge midpoint (``loop_guard``) the same clear point over and over
+        forces a move."""
+        world = self.agent.world
+        clear_x, clear_y, start_x, start_y = self._clear_strip(ax, ay, px, py)
+        action_clear: ClearAction | None = None
+        action_move: Command | None = None
+        for blockade in world.blockades_on(road.id):
+            if not blockade.apexes:
+                continue
+            if not segment_crosses_polygon(start_x, start_y, px, py, blockade.apexes):
+                continue
+            if segment_crosses_polygon(start_x, start_y, clear_x, clear_y, blockade.apexes):
+                if action_clear is None:
+                    action_clear = ClearAction(blockade.id, clear_x, clear_y)
+                    if loop_guard:
+                        forced = self._loop_guard(clear_x, clear_y, road.id)
+                        if forced is not None:
+                            return forced
+                else:
+                    another = world.blockades.get(action_clear.target)
+                    if another is not None and polygons_touch(blockade.apexes, another.apexes):
+                        return ClearAction(another.id)
+                    return action_clear
+            elif action_move is None:
+                action_move = self.agent.move((road.id,), java_int(px), java_int(py))
+        return action_clear if action_clear is not None else action_move
+
+    def _loop_guard(self, clear_x: int, clear_y: int, road: EntityId) -> Move | None:
+        """``forcedMove``: the same clear point (within 1 m) ``FORCED_MOVE`` + 2 times
+        running gives a move toward it instead."""
+        if _equals_point(self.old_clear[0], self.old_clear[1], clear_x, clear_y):
+            if self.count >= FORCED_MOVE:
+                self.count = 0
+                return self.agent.move((road,), clear_x, clear_y)
+            self.count += 1
+        self.old_clear = (clear_x, clear_y)
+        return None
 
     # --- geometry ---------------------------------------------------------------------
     def _to(self, blockade: BlockadeView) -> int:
