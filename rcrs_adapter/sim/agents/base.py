@@ -108,6 +108,7 @@ class SampleAgent:
         self.prev_brokenness: dict[EntityId, int] = {}
         self.search = Search(self)
         self.received: list[msg.Message] = []
+        self._agent_ids = sorted(static_map.agents)
 
     # --- the cycle --------------------------------------------------------------------
     def act(self, observation: Observation) -> Sequence[Command]:
@@ -162,25 +163,33 @@ class SampleAgent:
         this cycle's percept."""
         world = self.world
         changed = world.changed
+        humans = world.humans
         time = world.time
+        received_time = self.received_time
         for message in self.received:
-            entity = None
-            if isinstance(message, msg.MessageCivilian):
-                if message.agent not in changed:
-                    entity = self._learn_human(message, "civilian")
-            elif isinstance(message, msg.MessageAmbulanceTeam):
-                if message.agent not in changed:
-                    entity = self._learn_human(message, "ambulance")
-            elif isinstance(message, msg.MessageFireBrigade):
-                if message.agent not in changed:
-                    entity = self._learn_human(message, "fire")
-            elif isinstance(message, msg.MessagePoliceForce):
-                if message.agent not in changed:
-                    entity = self._learn_human(message, "police")
-            elif isinstance(message, msg.MessageBuilding):
-                if message.building not in changed:
-                    entity = message.building  # fire state: nothing of ours reads it
-            elif isinstance(message, msg.MessageRoad):
+            kind = _HUMAN_MESSAGE_KINDS.get(type(message))
+            if kind is not None:
+                agent = message.agent
+                if agent in changed:
+                    continue
+                known = humans.get(agent)
+                if (
+                    known is None
+                    or known.position != message.position
+                    or known.hp != message.hp
+                    or known.damage != message.damage
+                    or known.buriedness != message.buriedness
+                ):  # the common case, a report of nothing new, skips the merge
+                    world.learn_human(
+                        agent,
+                        kind,
+                        position=message.position,
+                        hp=message.hp,
+                        damage=message.damage,
+                        buriedness=message.buriedness,
+                    )
+                received_time[agent] = time
+            elif type(message) is msg.MessageRoad:
                 if message.road not in changed:
                     if message.blockade is not None:
                         world.learn_blockade(
@@ -190,20 +199,10 @@ class SampleAgent:
                             x=message.blockade_x,
                             y=message.blockade_y,
                         )
-                    entity = message.road
-            if entity is not None:
-                self.received_time[entity] = time
-
-    def _learn_human(self, message, kind: str) -> EntityId:
-        self.world.learn_human(
-            message.agent,
-            kind,
-            position=message.position,
-            hp=message.hp,
-            damage=message.damage,
-            buriedness=message.buriedness,
-        )
-        return message.agent
+                    received_time[message.road] = time
+            elif type(message) is msg.MessageBuilding:
+                if message.building not in changed:
+                    received_time[message.building] = time  # fire state: nothing of ours reads it
 
     def _send_request_messages(self) -> None:
         """An ambulance or fire brigade inside a blockade, or on one road for longer
@@ -258,12 +257,14 @@ class SampleAgent:
     def _send_information_messages(self) -> None:
         world = self.world
         me = self.me
-        # MessageTool.updateInfo
+        # MessageTool.updateInfo: the highest id among the agents known to be here
         dominance = self.id
-        for kind in ("ambulance", "fire", "police"):
-            for human in world.humans_of_kind(kind):
-                if human.position == me.position and dominance < human.id:
-                    dominance = human.id
+        humans = world.humans
+        for agent_id in self._agent_ids:
+            if agent_id > dominance:
+                human = humans.get(agent_id)
+                if human is not None and human.position == me.position:
+                    dominance = agent_id
         aftershock = False
         for entity_id in world.changed:
             before = self.prev_brokenness.get(entity_id)
@@ -389,6 +390,14 @@ class SampleAgent:
 
     def blockades_with_outline(self, road: EntityId) -> list[BlockadeView]:
         return [b for b in self.world.blockades_on(road) if b.apexes]
+
+
+_HUMAN_MESSAGE_KINDS = {
+    msg.MessageCivilian: "civilian",
+    msg.MessageAmbulanceTeam: "ambulance",
+    msg.MessageFireBrigade: "fire",
+    msg.MessagePoliceForce: "police",
+}
 
 
 def _defined(value: int) -> int | None:
