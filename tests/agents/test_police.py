@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from rcrs_adapter.sim.agents.police import ClearAction, PoliceAgent
-from rcrs_adapter.sim.api import Clear, ClearArea, Move, Rest, Subscribe
+from rcrs_adapter.sim.api import ClearArea, Move, Rest, Subscribe
 
 from tests.agents.worlds import CELL, action, centre, grid_map, human, observe, square_blockade
 

@@ -111,6 +111,7 @@ def _apexes_of(area: StaticArea) -> tuple[int, ...]:
 
 
 def _move_points(static_map: StaticMap) -> dict[EntityId, tuple[tuple[float, float], ...]]:
+    """An empty per-map cache of each road's move points, filled as roads come up."""
     return {}
 
 
