@@ -31,6 +31,7 @@ Examples
 from __future__ import annotations
 
 import heapq
+from array import array
 import math
 import weakref
 from collections import OrderedDict
@@ -102,8 +103,9 @@ class SearchTree:
                     rank[nxt] = count
                     count += 1
                     queue.append(nxt)
-        self._parent = parent
-        self._rank = rank
+        # compact: a tree per area visited is kept, and Python ints cost 28 bytes each
+        self._parent = array("i", parent)
+        self._rank = array("i", rank)
         self._last = ids[queue[-1]]
 
     @property
@@ -149,7 +151,7 @@ class SearchTree:
 class PathPlanner:
     """Paths over one map's area graph (see the module docstring)."""
 
-    def __init__(self, static_map: StaticMap, max_trees: int = 4096) -> None:
+    def __init__(self, static_map: StaticMap, max_trees: int = 2048) -> None:
         areas = static_map.areas
         self.static_map = static_map
         # Area.getNeighbours(): passable edges in order; the planner puts them in a
