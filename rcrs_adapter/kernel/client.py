@@ -32,7 +32,7 @@ from typing import Any
 
 from rcrs_adapter.kernel import messages as m
 from rcrs_adapter.kernel.errors import ConnectRefused, KernelClosed, KernelError, KernelTimeout, ProtocolError
-from rcrs_adapter.kernel.framing import MAX_FRAME_BYTES, FrameReader, read_frame, write_frame
+from rcrs_adapter.kernel.framing import MAX_FRAME_BYTES, FrameReader, encode_frame, read_frame, write_frame
 from rcrs_adapter.kernel.rcrs_pb2 import MessageProto
 from rcrs_adapter.kernel.translate import Perceiver, static_map_from_entities, to_kernel_command
 from rcrs_adapter.kernel.urns import AGENT_TYPES, ENTITY_KINDS, Control, Entity, urn_name
@@ -102,6 +102,8 @@ class AgentSession:
     slow_cycles: int = 0
     failed_cycles: int = 0
     shut_down: bool = False
+    #: the game's last cycle (``kernel.timesteps``; unknown: no limit)
+    timesteps: float = float("inf")
 
 
 @dataclass(frozen=True)
@@ -232,8 +234,9 @@ def _start_session(sock: socket.socket, reply: m.KAConnectOK, proto: MessageProt
     think_ms = cfg_int(static_map.config, "kernel.agents.think-time", DEFAULT_THINK_TIME_MS)
     log.info("connected %s %d (think time %d ms)", kind, agent_id, think_ms)
     sock.settimeout(options.timeout)
+    timesteps = cfg_int(static_map.config, "kernel.timesteps", 0)
     return AgentSession(sock, agent_id, kind, agent, perceiver, think_ms / 1000.0,
-                        FrameReader(options.max_frame_bytes))
+                        FrameReader(options.max_frame_bytes), timesteps=timesteps if timesteps > 0 else float("inf"))
 
 
 def _act(session: AgentSession, sense: m.KASense, received: float) -> None:
@@ -255,15 +258,19 @@ def _act(session: AgentSession, sense: m.KASense, received: float) -> None:
         log.warning("agent %d (%s) took %.0f ms at t=%d, more than the think time of %.0f ms: "
                     "the kernel may drop its commands", session.agent_id, session.kind, taken * 1000,
                     sense.time, session.think_time_s * 1000)
-    frames = []
+    frames = bytearray()
     for command in commands:
         try:
-            frames.append(m.encode(to_kernel_command(command, agent_id=session.agent_id, time=sense.time)))
+            frames += encode_frame(m.encode(to_kernel_command(command, agent_id=session.agent_id, time=sense.time)))
         except TypeError as error:
             log.warning("agent %d (%s) at t=%d: %s", session.agent_id, session.kind, sense.time, error)
     session.perceiver.sent(commands)
-    for proto in frames:
-        write_frame(session.sock, proto)
+    if frames:  # one write: the commands of a turn leave together
+        try:
+            session.sock.sendall(frames)
+        except OSError as error:
+            # the kernel may have shut down meanwhile: reading tells (Shutdown or EOF)
+            log.debug("agent %d: sending at t=%d failed: %s", session.agent_id, sense.time, error)
 
 
 def run_agents(sessions: Sequence[AgentSession], options: ClientOptions,
@@ -284,13 +291,17 @@ def run_agents(sessions: Sequence[AgentSession], options: ClientOptions,
                 session = key.data
                 try:
                     data = session.sock.recv(1 << 20)
+                    lost = "" if data else "without a Shutdown"
                 except OSError as error:
-                    raise KernelClosed(f"agent {session.agent_id}: connection lost at t={session.time}: "
-                                       f"{error.strerror or error}") from None
+                    data, lost = b"", f"({error.strerror or error})"
                 received = _time.monotonic()
                 if not data:
-                    raise KernelClosed(f"the kernel closed the connection of agent {session.agent_id} "
-                                       f"at t={session.time} without a Shutdown")
+                    if session.time < session.timesteps:
+                        raise KernelClosed(f"the kernel closed the connection of agent {session.agent_id} "
+                                           f"at t={session.time} {lost}")
+                    # a kernel closing right after its last cycle (kernel.timesteps) ends the game
+                    log.info("agent %d: the kernel closed after the last cycle %d", session.agent_id, session.time)
+                    session.shut_down = True
                 try:
                     protos = session.reader.feed(data)
                 except KernelError as error:

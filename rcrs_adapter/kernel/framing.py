@@ -36,6 +36,7 @@ from rcrs_adapter.kernel.errors import FrameError, KernelClosed, KernelTimeout
 
 __all__ = [
     "MAX_FRAME_BYTES",
+    "serialize",
     "encode_frame",
     "decode_payload",
     "FrameReader",
@@ -49,9 +50,57 @@ MAX_FRAME_BYTES = 128 * 1024 * 1024
 _HEADER = struct.Struct(">I")
 
 
+def _varint(value: int) -> bytes:
+    if value < 0:  # int32 on the wire: two's complement in 64 bits
+        value += 1 << 64
+    out = bytearray()
+    while value > 0x7F:
+        out.append((value & 0x7F) | 0x80)
+        value >>= 7
+    out.append(value)
+    return bytes(out)
+
+
+def _delimited(tag: int, body: bytes) -> bytes:
+    return bytes([tag]) + _varint(len(body)) + body
+
+
+def _component_bytes(component: rcrs_pb2.MessageComponentProto) -> bytes:
+    kind = component.WhichOneof("component")
+    if kind == "commandList":  # field 2: MessageListProto {1: repeated MessageProto}
+        return _delimited(0x12, b"".join(_delimited(0x0A, serialize(c)) for c in component.commandList.commands))
+    if kind == "config":  # field 3: ConfigProto {1: map<string, string>}
+        entries = b"".join(
+            _delimited(0x0A, _delimited(0x0A, k.encode()) + _delimited(0x12, v.encode()))
+            for k, v in sorted(component.config.data.items())
+        )
+        return _delimited(0x1A, entries)
+    return component.SerializeToString(deterministic=True)
+
+
+def serialize(message: rcrs_pb2.MessageProto) -> bytes:
+    """``message``'s bytes with every map in ascending key order (the protobuf
+    runtime is free to order map entries as it likes): the same message gives
+    the same bytes on every machine and protobuf version.
+
+    >>> m = rcrs_pb2.MessageProto(urn=0x1301)
+    >>> m.components[0x020E].intValue = 3
+    >>> m.components[0x0202].entityID = 7
+    >>> serialize(m).hex(" ")
+    '08 81 26 12 07 08 82 04 12 02 28 07 12 07 08 8e 04 12 02 48 03'
+    >>> rcrs_pb2.MessageProto.FromString(serialize(m)) == m
+    True
+    """
+    out = bytearray(b"\x08" + _varint(message.urn) if message.urn else b"")
+    for key in sorted(message.components):
+        body = _component_bytes(message.components[key])
+        out += _delimited(0x12, b"\x08" + _varint(key) + _delimited(0x12, body))
+    return bytes(out)
+
+
 def encode_frame(message: rcrs_pb2.MessageProto) -> bytes:
     """The frame carrying ``message``: its length (4 bytes, big-endian) and bytes."""
-    payload = message.SerializeToString(deterministic=True)
+    payload = serialize(message)
     return _HEADER.pack(len(payload)) + payload
 
 

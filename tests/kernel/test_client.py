@@ -1,0 +1,271 @@
+"""The client against a small kernel of our own over real loopback TCP: the agents
+play a few cycles of the bundled simulator behind the protocol, and what they see
+and send is checked against the simulator itself."""
+
+from __future__ import annotations
+
+import dataclasses
+import logging
+import socket
+import time
+
+import pytest
+
+from rcrs_adapter.cli import main
+from rcrs_adapter.kernel import messages as m
+from rcrs_adapter.kernel.client import ClientOptions, run_client
+from rcrs_adapter.kernel.errors import ConnectRefused, FrameError, KernelClosed, KernelTimeout
+from rcrs_adapter.kernel.translate import from_kernel_command
+from rcrs_adapter.sim.agents import resolve_agents
+from rcrs_adapter.sim.api import BlockadeView, HumanView, Observation, Rest, StaticMap
+from rcrs_adapter.sim.env import RescueEnv
+from tests.conftest import RCRS_MAPS
+from tests.kernel.minikernel import MiniKernel, SimWorld
+
+pytestmark = pytest.mark.usefixtures("rcrs_maps_dir")
+
+
+def sim_world(cycles: int = 6) -> SimWorld:
+    return SimWorld(RescueEnv(RCRS_MAPS / "test", cycles=cycles), seed=1)
+
+
+class Recorder:
+    """Wraps an agent set; keeps what each agent was shown and what it answered."""
+
+    def __init__(self, spec: str) -> None:
+        self.factory = resolve_agents(spec)
+        self.maps: dict[int, StaticMap] = {}
+        self.seen: dict[tuple[int, int], Observation] = {}
+        self.sent: dict[tuple[int, int], list] = {}
+
+    def __call__(self, agent_id, kind, static_map, seed):
+        agent = self.factory(agent_id, kind, static_map, seed)
+        self.maps[agent_id] = static_map
+        recorder = self
+
+        class Recorded:
+            def act(self, observation):
+                recorder.seen[(agent_id, observation.time)] = observation
+                commands = list(agent.act(observation))
+                recorder.sent[(agent_id, observation.time)] = commands
+                return commands
+
+        return Recorded()
+
+
+def _whole(value: float) -> float:
+    return float(round(value))
+
+
+def normal_view(view):
+    """A view with coordinates in whole millimetres (the wire carries int32)."""
+    if isinstance(view, (HumanView, BlockadeView)):
+        view = dataclasses.replace(view, x=_whole(view.x), y=_whole(view.y))
+    if isinstance(view, BlockadeView):
+        view = dataclasses.replace(view, apexes=tuple(_whole(v) for v in view.apexes))
+    return view
+
+
+def normal_observation(observation: Observation) -> Observation:
+    return dataclasses.replace(
+        observation,
+        me=normal_view(observation.me),
+        changes={k: normal_view(v) for k, v in sorted(observation.changes.items())},
+        rejected=(),  # RCRS does not report refusals
+    )
+
+
+def normal_map(static_map: StaticMap) -> StaticMap:
+    areas = {}
+    for area_id in sorted(static_map.areas):
+        area = static_map.areas[area_id]
+        edges = tuple(dataclasses.replace(e, start=tuple(map(_whole, e.start)), end=tuple(map(_whole, e.end)))
+                      for e in area.edges)
+        areas[area_id] = dataclasses.replace(area, x=_whole(area.x), y=_whole(area.y), edges=edges)
+    return StaticMap(areas=areas, agents=dict(sorted(static_map.agents.items())), config=dict(static_map.config))
+
+
+def normal_command(command):
+    if getattr(command, "x", None) is not None:  # Move to a point, ClearArea
+        return dataclasses.replace(command, x=_whole(command.x), y=_whole(command.y))
+    return command
+
+
+@pytest.fixture(scope="module")
+def default_game():
+    """Six cycles of the default team on the test map, through the protocol."""
+    world = sim_world(cycles=6)
+    recorder = Recorder("default")
+    with MiniKernel(world, cycles=6, start_after_errors=3) as kernel:
+        summary = run_client(recorder, ClientOptions(port=kernel.port, timeout=30, seed=5))
+        kernel.join()
+    return world, recorder, kernel, summary
+
+
+def test_every_agent_acts_every_cycle_and_the_run_ends_at_shutdown(default_game):
+    world, recorder, kernel, summary = default_game
+    agents = world.agents
+    assert summary.shut_down and summary.last_time == 6
+    assert dict(summary.agents) == {a: world.env.static_map.agents[a] for a in agents}
+    assert summary.cycles == 6 * len(agents) and summary.failed_cycles == 0
+    for t in range(1, 7):
+        for agent_id in agents:
+            actions = [c for c in kernel.accepted[t][agent_id] if not isinstance(c, (m.AKSpeak, m.AKSubscribe))]
+            assert len(actions) == 1, (t, agent_id, kernel.accepted[t][agent_id])
+    # every command is stamped with the cycle of the percept it answers
+    assert all(time == cmd.time and agent == cmd.agent_id for agent, time, cmd in kernel.received)
+
+
+def test_agents_see_what_the_simulator_shows_them(default_game):
+    world, recorder, kernel, _ = default_game
+    assert set(recorder.seen) == set(world.sensed)
+    for key, observation in world.sensed.items():
+        assert normal_observation(recorder.seen[key]) == normal_observation(observation), key
+    # something worth comparing was seen: blockades after the collapse, and radio messages
+    assert any(isinstance(v, BlockadeView) for o in recorder.seen.values() for v in o.changes.values())
+    assert any(o.heard for o in recorder.seen.values())
+    assert any(o.subscribed for o in recorder.seen.values())
+
+
+def test_agents_know_the_map_the_simulator_gives(default_game):
+    world, recorder, _, _ = default_game
+    expected = normal_map(world.env.static_map)
+    maps = list(recorder.maps.values())
+    assert all(s is maps[0] for s in maps), "agents of one kernel share one StaticMap"
+    got = normal_map(maps[0])
+    assert got.agents == expected.agents
+    assert got.areas == expected.areas
+    assert got.config["kernel.agents.think-time"] == "10000"
+    assert got.config["kernel.timesteps"] == "6"
+    mine = {"kernel.agents.think-time", "kernel.timesteps"}  # the kernel's own
+    assert {k: v for k, v in got.config.items() if k not in mine} == \
+        {k: v for k, v in expected.config.items() if k not in mine}
+
+
+def test_the_kernel_gets_what_the_agents_sent(default_game):
+    _, recorder, kernel, _ = default_game
+    got: dict[tuple[int, int], list] = {}
+    for agent, t, command in kernel.received:
+        got.setdefault((agent, t), []).append(normal_command(from_kernel_command(command)))
+    assert got == {k: [normal_command(c) for c in v] for k, v in recorder.sent.items()}
+    kinds = {type(c).__name__ for commands in got.values() for c in commands}
+    assert {"Subscribe", "Speak"} <= kinds  # the sample team subscribes and reports
+
+
+def test_rcrs_connect_cli_runs_a_game(capsys):
+    world = sim_world(cycles=3)
+    with MiniKernel(world, cycles=3, start_after_errors=1) as kernel:
+        code = main(["connect", "--port", str(kernel.port), "--agents", "null", "--types", "police",
+                     "--timeout", "30"])
+        kernel.join()
+    out, err = capsys.readouterr()
+    assert code == 0, err
+    assert out.startswith("1 agents (1 police, 0 ambulance, 0 fire); last cycle 3") and "shut down" in out
+    police = [a for a, k in world.env.static_map.agents.items() if k == "police"]
+    assert all(type(c) is m.AKRest for _, _, c in kernel.received) and {a for a, _, _ in kernel.received} == set(police)
+
+
+def _free_port() -> int:
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+def test_connection_refused_is_one_line(capsys):
+    code = main(["connect", "--port", str(_free_port()), "--timeout", "5"])
+    _, err = capsys.readouterr()
+    assert code == 1
+    assert err.count("\n") == 1 and "connection refused" in err and "Traceback" not in err
+
+
+def test_no_free_entity_is_a_clear_error():
+    world = sim_world(cycles=2)
+    with MiniKernel(world, cycles=2, offer=frozenset()) as kernel:
+        with pytest.raises(ConnectRefused, match=r"no free entity of the types fire \(it said: fire: No more agents\)"):
+            run_client(resolve_agents("null"), ClientOptions(port=kernel.port, types=("fire",), timeout=10))
+
+
+def test_kernel_closing_mid_game(capsys):
+    world = sim_world(cycles=5)
+    with MiniKernel(world, cycles=5, start_after_errors=3, close_at=3) as kernel:
+        code = main(["connect", "--port", str(kernel.port), "--agents", "null", "--timeout", "20"])
+    _, err = capsys.readouterr()
+    assert code == 1
+    assert err.count("\n") == 1 and "at t=2 without a Shutdown" in err
+
+
+@pytest.mark.parametrize("fault,error,text", [
+    ("garbage_at", FrameError, "malformed frame: 3 bytes that are no MessageProto"),
+    ("oversize_at", FrameError, "frame of 2147483647 bytes is larger than the limit"),
+])
+def test_bad_frames_end_the_run_with_a_clear_error(fault, error, text):
+    world = sim_world(cycles=4)
+    with MiniKernel(world, cycles=4, start_after_errors=1, think_time_s=1.0, **{fault: 2}) as kernel:
+        with pytest.raises(error, match=text) as caught:
+            run_client(resolve_agents("null"), ClientOptions(port=kernel.port, types=("police",), timeout=20))
+    assert str(caught.value).startswith("agent ") and "t=1" in str(caught.value)
+
+
+def test_silent_kernel_times_out():
+    with socket.create_server(("127.0.0.1", 0)) as server:  # listens, never answers
+        port = server.getsockname()[1]
+        started = time.monotonic()
+        with pytest.raises(KernelTimeout, match="timed out waiting for a frame"):
+            run_client(resolve_agents("null"), ClientOptions(port=port, timeout=0.5))
+        assert time.monotonic() - started < 10
+
+
+def test_kernel_closing_during_the_handshake():
+    with socket.create_server(("127.0.0.1", 0)) as server:
+        port = server.getsockname()[1]
+        import threading
+
+        def close_after_connect():
+            conn, _ = server.accept()
+            conn.recv(4096)
+            conn.close()
+
+        thread = threading.Thread(target=close_after_connect, daemon=True)
+        thread.start()
+        with pytest.raises(KernelClosed, match="connection closed while waiting for a frame"):
+            run_client(resolve_agents("null"), ClientOptions(port=port, timeout=5))
+        thread.join(5)
+
+
+class _Slow:
+    def act(self, observation):
+        time.sleep(0.25)
+        return [Rest()]
+
+
+class _Broken:
+    def act(self, observation):
+        if observation.time == 2:
+            raise RuntimeError("bug in the agent")
+        return [Rest()]
+
+
+def slow_factory(agent_id, kind, static_map, seed):
+    return _Slow()
+
+
+def broken_factory(agent_id, kind, static_map, seed):
+    return _Broken()
+
+
+def test_slow_and_failing_agents_are_logged_not_fatal(caplog):
+    world = sim_world(cycles=3)
+    caplog.set_level(logging.WARNING, logger="rcrs_adapter.kernel")
+    with MiniKernel(world, cycles=3, start_after_errors=1, think_time_s=0.1) as kernel:
+        summary = run_client(slow_factory, ClientOptions(port=kernel.port, types=("police",), timeout=20))
+        kernel.join()
+    assert summary.shut_down and summary.slow_cycles == 3
+    assert sum("more than the think time of 100 ms" in r.getMessage() for r in caplog.records) == 3
+
+    caplog.clear()
+    world = sim_world(cycles=3)
+    with MiniKernel(world, cycles=3, start_after_errors=1, think_time_s=1.0) as kernel:
+        summary = run_client(broken_factory, ClientOptions(port=kernel.port, types=("police",), timeout=20))
+        kernel.join()
+    assert summary.shut_down and summary.failed_cycles == 1 and summary.last_time == 3
+    assert any("failed at t=2: RuntimeError: bug in the agent" in r.getMessage() for r in caplog.records)
