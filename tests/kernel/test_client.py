@@ -14,6 +14,7 @@ import pytest
 from rcrs_adapter.cli import main
 from rcrs_adapter.kernel import messages as m
 from rcrs_adapter.kernel.client import ClientOptions, run_client
+from rcrs_adapter.kernel.framing import encode_frame
 from rcrs_adapter.kernel.errors import ConnectRefused, FrameError, KernelClosed, KernelTimeout
 from rcrs_adapter.kernel.translate import from_kernel_command
 from rcrs_adapter.sim.agents import resolve_agents
@@ -33,6 +34,7 @@ class Recorder:
     """Wraps an agent set; keeps what each agent was shown and what it answered."""
 
     def __init__(self, spec: str) -> None:
+        self.spec = spec
         self.factory = resolve_agents(spec)
         self.maps: dict[int, StaticMap] = {}
         self.seen: dict[tuple[int, int], Observation] = {}
@@ -91,15 +93,19 @@ def normal_command(command):
     return command
 
 
-@pytest.fixture(scope="module")
-def default_game():
-    """Six cycles of the default team on the test map, through the protocol."""
-    world = sim_world(cycles=6)
-    recorder = Recorder("default")
-    with MiniKernel(world, cycles=6, start_after_errors=3) as kernel:
+def play(spec: str, cycles: int = 6):
+    """``cycles`` cycles of agent set ``spec`` on the test map, through the protocol."""
+    world = sim_world(cycles=cycles)
+    recorder = Recorder(spec)
+    with MiniKernel(world, cycles=cycles, start_after_errors=3) as kernel:
         summary = run_client(recorder, ClientOptions(port=kernel.port, timeout=30, seed=5))
         kernel.join()
     return world, recorder, kernel, summary
+
+
+@pytest.fixture(scope="module", params=["default", "modeled"])
+def default_game(request):
+    return play(request.param)
 
 
 def test_every_agent_acts_every_cycle_and_the_run_ends_at_shutdown(default_game):
@@ -121,10 +127,11 @@ def test_agents_see_what_the_simulator_shows_them(default_game):
     assert set(recorder.seen) == set(world.sensed)
     for key, observation in world.sensed.items():
         assert normal_observation(recorder.seen[key]) == normal_observation(observation), key
-    # something worth comparing was seen: blockades after the collapse, and radio messages
+    # something worth comparing was seen: blockades after the collapse, and messages
     assert any(isinstance(v, BlockadeView) for o in recorder.seen.values() for v in o.changes.values())
-    assert any(o.heard for o in recorder.seen.values())
-    assert any(o.subscribed for o in recorder.seen.values())
+    if recorder.spec == "default":  # the sample team reports by radio from t = 3 on
+        assert any(o.heard for o in recorder.seen.values())
+        assert any(o.subscribed for o in recorder.seen.values())
 
 
 def test_agents_know_the_map_the_simulator_gives(default_game):
@@ -149,7 +156,18 @@ def test_the_kernel_gets_what_the_agents_sent(default_game):
         got.setdefault((agent, t), []).append(normal_command(from_kernel_command(command)))
     assert got == {k: [normal_command(c) for c in v] for k, v in recorder.sent.items()}
     kinds = {type(c).__name__ for commands in got.values() for c in commands}
-    assert {"Subscribe", "Speak"} <= kinds  # the sample team subscribes and reports
+    assert {"Move", "Speak"} <= kinds and kinds & {"Clear", "ClearArea"}  # the police clears
+
+
+def test_same_seed_same_bytes():
+    """Two games with the same seed: the kernel receives the very same frames."""
+    def frames(kernel):  # per connection: the order between connections is the network's
+        return sorted((agent, n, encode_frame(m.encode(c))) for n, (agent, _, c) in enumerate(
+            sorted(kernel.received, key=lambda r: r[0])))
+
+    first, second = play("default", cycles=4)[2], play("default", cycles=4)[2]
+    assert frames(first) == frames(second)
+    assert len(first.received) >= 12
 
 
 def test_rcrs_connect_cli_runs_a_game(capsys):
