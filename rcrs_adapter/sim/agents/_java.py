@@ -13,6 +13,7 @@ from collections.abc import Iterable, Sequence
 
 __all__ = [
     "hashset_order",
+    "int_midpoint",
     "java_int",
     "lines_intersect",
     "relative_ccw",
@@ -62,6 +63,20 @@ def java_int(value: float) -> int:
     if value <= _INT_MIN:
         return _INT_MIN
     return int(value)
+
+
+def int_midpoint(start: Sequence[float], end: Sequence[float]) -> tuple[int, int]:
+    """``(edge.getStartX() + edge.getEndX()) / 2`` and the same for y: Java ``int``
+    coordinates and ``int`` division, which truncates toward zero.
+
+    >>> int_midpoint((0, 0), (5, -5))
+    (2, -2)
+    """
+
+    def half(total: int) -> int:
+        return -(-total // 2) if total < 0 else total // 2
+
+    return half(int(start[0]) + int(end[0])), half(int(start[1]) + int(end[1]))
 
 
 def relative_ccw(x1: float, y1: float, x2: float, y2: float, px: float, py: float) -> int:

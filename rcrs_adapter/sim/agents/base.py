@@ -28,7 +28,7 @@ from collections.abc import Sequence
 from typing import ClassVar
 
 from rcrs_adapter.sim.agents import messages as msg
-from rcrs_adapter.sim.agents._java import is_inside
+from rcrs_adapter.sim.agents._java import int_midpoint, is_inside
 from rcrs_adapter.sim.agents.clustering import Clustering, kmeans
 from rcrs_adapter.sim.agents.pathfinding import PathPlanner, per_map, shared_planner
 from rcrs_adapter.sim.agents.worldmodel import WorldModel
@@ -242,13 +242,10 @@ class SampleAgent:
         if len(passable) <= 1:
             return self.timesteps
         distance = 0
-        for i, first in enumerate(passable):
-            mx1 = (int(first.start[0]) + int(first.end[0])) // 2
-            my1 = (int(first.start[1]) + int(first.end[1])) // 2
-            for j, second in enumerate(passable):
+        mids = [int_midpoint(e.start, e.end) for e in passable]
+        for i, (mx1, my1) in enumerate(mids):
+            for j, (mx2, my2) in enumerate(mids):
                 if i != j:
-                    mx2 = (int(second.start[0]) + int(second.end[0])) // 2
-                    my2 = (int(second.start[1]) + int(second.end[1])) // 2
                     distance = max(distance, _distance(mx1, my1, mx2, my2))
         if distance > 0:
             return 1 + math.ceil(distance / ESTIMATED_MOVE_DISTANCE)

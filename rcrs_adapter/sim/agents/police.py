@@ -35,6 +35,7 @@ from dataclasses import dataclass
 
 from rcrs_adapter.sim.agents import messages as msg
 from rcrs_adapter.sim.agents._java import (
+    int_midpoint,
     is_inside,
     java_int,
     lines_intersect,
@@ -81,12 +82,7 @@ class ClearAction:
 
 
 def _mid(edge: StaticEdge) -> tuple[int, int]:
-    """``(edge.getStartX() + edge.getEndX()) / 2``: Java int arithmetic."""
-    return (_div2(int(edge.start[0]) + int(edge.end[0])), _div2(int(edge.start[1]) + int(edge.end[1])))
-
-
-def _div2(value: int) -> int:
-    return int(value / 2) if value < 0 else value // 2
+    return int_midpoint(edge.start, edge.end)
 
 
 def _equals_point(p1x: float, p1y: float, p2x: float, p2y: float, rng: float = 1000.0) -> bool:
@@ -423,7 +419,8 @@ class ExtActionClear:
             found = set()
             for i in range(0, len(apexes), 2):
                 for j in range(i + 2, len(apexes), 2):
-                    mid = (float(_div2(apexes[i] + apexes[j])), float(_div2(apexes[i + 1] + apexes[j + 1])))
+                    mx, my = int_midpoint((apexes[i], apexes[i + 1]), (apexes[j], apexes[j + 1]))
+                    mid = (float(mx), float(my))
                     if is_inside(mid[0], mid[1], apexes):
                         found.add(mid)
             for edge in road.edges:
