@@ -181,6 +181,7 @@ def summarise_scores(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
                 own[agents] = {"score_paper": single[0]["score_paper"], "seed": single[0]["seed"]}
         d, m = entry["default"]["mean"], entry["modeled"]["mean"]
         entry["improvement"] = _round(m / d - 1) if d and m is not None else None
+        entry["paired_difference"] = _paired(rows, name)
         entry["intervals_overlap"] = _overlap(entry["default"]["ci95"], entry["modeled"]["ci95"])
         entry["max_score"] = _max_score(rows, name)
         entry["own_seed"] = own
@@ -189,6 +190,21 @@ def summarise_scores(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
             entry["paper"] = {"default": pd, "modeled": pm, "improvement": round(pm / pd - 1, 4)}
         configurations.append(entry)
     return {"experiment": "scores", "configurations": configurations}
+
+
+def _paired(rows: Sequence[Mapping[str, Any]], name: str) -> dict[str, Any]:
+    """Modeled minus default score, seed by seed (both teams face the same world in
+    a replicate): mean, 95% interval, and how many pairs are better/equal/worse."""
+    by_rep: dict[int, dict[str, float]] = {}
+    for r in rows:
+        if r["scenario"] == name and r["replicate"] != OWN_SEED:
+            by_rep.setdefault(r["replicate"], {})[r["agents"]] = r["score_paper"]
+    diffs = [v["modeled"] - v["default"] for v in by_rep.values() if "modeled" in v and "default" in v]
+    out = _stats(diffs)
+    out["better"] = sum(d > 1e-9 for d in diffs)
+    out["equal"] = sum(abs(d) <= 1e-9 for d in diffs)
+    out["worse"] = sum(d < -1e-9 for d in diffs)
+    return out
 
 
 def _max_score(rows: Sequence[Mapping[str, Any]], name: str) -> float | None:
@@ -256,6 +272,11 @@ def format_scores(summary: Mapping[str, Any]) -> str:
             f"{(f'{imp:+.1%}' if imp is not None else 'n/a'):>12} {paper_txt:>22} "
             f"{('yes' if c['intervals_overlap'] else 'no'):>8}"
         )
+    lines.append("")
+    lines.append("Paired by seed (both teams face the same earthquake): modeled minus default")
+    for c in summary["configurations"]:
+        p = c["paired_difference"]
+        lines.append(f"  {c['name']:<12} {_fmt_interval(p)}  better {p['better']}, equal {p['equal']}, worse {p['worse']}")
     lines.append("")
     lines.append("Absolute scores out of the maximum (civilians + 1), and the run with each scenario's own seed:")
     for c in summary["configurations"]:

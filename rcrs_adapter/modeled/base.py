@@ -194,6 +194,8 @@ class ModeledAgent:
         self._cluster: frozenset[EntityId] | None = None
         self._searching: tuple[EntityId, ...] = ()
         self._looked_into: set[EntityId] = set()
+        #: (cycle, x, y) where civilians' calls were heard lately
+        self._calls: list[tuple[int, float, float]] = []
         self._doors = None
         self.time = 0
         #: decoded messages heard this cycle, with their senders
@@ -217,6 +219,11 @@ class ModeledAgent:
             message = protocol.try_decode(heard.data)
             if message is not None:
                 self.heard.append((heard.sender, message))
+            elif heard.sender not in self.static_map.agents and heard.data:
+                # a civilian calling ("Help", "Ouch"): someone is within voice range
+                self._calls.append((self.time, observation.me.x, observation.me.y))
+        horizon = self.time - self.config.give_up_cycles
+        self._calls = [c for c in self._calls if c[0] >= horizon][-8:]
         self._update_stuck(observation.me)
         self._look_into_buildings()
         trapped = self.trapped_in()
@@ -356,16 +363,24 @@ class ModeledAgent:
         self.router.set_penalties({road: self.config.reroute_penalty_mm for road in self._avoid})
 
     def search(self) -> Command:
-        """Look into the nearest building not yet searched (refuges aside): first in
+        """Look into the nearest building not yet searched (refuges aside): first
+        those within voice range of where civilians were lately heard calling, then
         the agent's own share of the map (:meth:`own_cluster`), then anywhere. A
         building is searched once the agent stood in it or on a road at its door
         (its inside is in sight through the door); the walk goes to that road."""
         areas = self.static_map.areas
         doors: dict[EntityId, list[EntityId]] = {}
         mine = self.own_cluster()
-        for pass_ in (True, False):
+        reach = self.voice_range_mm
+        calling = {
+            a.id for a in areas.values()
+            if any(math.hypot(a.x - x, a.y - y) <= reach for _, x, y in self._calls)
+        }
+        for pass_ in ("calls", "mine", "all"):
             for a in areas.values():
-                if a.kind in ("road", "hydrant", "refuge") or (pass_ and a.id not in mine):
+                if a.kind in ("road", "hydrant", "refuge"):
+                    continue
+                if (pass_ == "calls" and a.id not in calling) or (pass_ == "mine" and a.id not in mine):
                     continue
                 if self.searched(a.id) or self.unreachable(a.id):
                     continue

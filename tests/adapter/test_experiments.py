@@ -97,3 +97,24 @@ def test_dask_local_cluster_gives_the_serial_rows(tmp_path):
         on_dask = run_sweep(runs, executor=ex, out=tmp_path / "d.jsonl")
     assert _strip(on_dask) == _strip(serial)
     assert len((tmp_path / "d.jsonl").read_text().splitlines()) == 4
+
+
+def test_modeled_team_is_deterministic_and_its_log_carries_pf_traces(tmp_path):
+    from rcrs_adapter.sim.agents import resolve_agents
+    from rcrs_adapter.sim.env import RescueEnv
+    from rcrs_adapter.sim.testing import check_determinism
+
+    def make_env():
+        return RescueEnv(SCEN / "score-2", agents=resolve_agents("modeled"), cycles=25)
+
+    check_determinism(make_env, seeds=[5])
+    log = tmp_path / "run.jsonl"
+    env = RescueEnv(SCEN / "score-2", agents=resolve_agents("modeled"), cycles=12, log=log)
+    env.run(seed=5)
+    cycles = [json.loads(line) for line in log.read_text().splitlines() if '"type":"cycle"' in line]
+    police = {str(h) for h, kind in env.static_map.agents.items() if kind == "police"}
+    traced = [c["traces"] for c in cycles if "traces" in c]
+    assert traced and all(set(t) <= police for t in traced)
+    record = next(r for t in traced for r in t.values() if r.get("chosen"))
+    assert {"candidates", "rated", "chosen", "action"} <= set(record)
+    assert {"blockade", "sources", "quality", "duration", "cost"} <= set(record["candidates"][0])

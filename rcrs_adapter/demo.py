@@ -1,0 +1,41 @@
+"""What ``make demo`` runs: the paper's score experiment (Table 2, Fig. 9) on the
+bundled scenarios, default against modeled agents, printing the table and writing
+``results/rows.jsonl``, ``results/table.csv`` and ``results/figure.png``.
+
+Defaults: ``--seeds 5`` replicates per configuration plus the run with each
+scenario's own seed (4 configurations x 2 teams x 6 runs = 48 runs of 300
+cycles), on a pool of as many processes as there are cores (at most 4). A run
+takes about 2 s, so on 2 cores the demo finishes in a minute or two; the issue's
+full figure uses 10 seeds: ``rcrs experiment scores --seeds 10``. An interrupted
+demo resumes where it stopped (delete ``results/`` to start afresh).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+__all__ = ["main", "DEFAULT_SEEDS"]
+
+DEFAULT_SEEDS = 5
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    from rcrs_adapter.cli import main as rcrs
+
+    parser = argparse.ArgumentParser(prog="python -m rcrs_adapter.demo", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--seeds", type=int, default=DEFAULT_SEEDS)
+    parser.add_argument("--workers", type=int, default=min(4, os.cpu_count() or 1))
+    parser.add_argument("--out", type=Path, default=Path("results"))
+    args = parser.parse_args(argv)
+    print(f"score experiment: default vs modeled agents, {args.seeds} seeds + each scenario's own seed, "
+          f"{args.workers} worker(s)", flush=True)
+    return rcrs(["experiment", "scores", "--seeds", str(args.seeds), "--workers", str(args.workers),
+                 "--out", str(args.out)])
+
+
+if __name__ == "__main__":
+    sys.exit(main())
