@@ -35,7 +35,7 @@ from rcrs_adapter.kernel.errors import ConnectRefused, KernelClosed, KernelError
 from rcrs_adapter.kernel.framing import MAX_FRAME_BYTES, FrameReader, encode_frame, read_frame, write_frame
 from rcrs_adapter.kernel.rcrs_pb2 import MessageProto
 from rcrs_adapter.kernel.translate import Perceiver, static_map_from_entities, to_kernel_command
-from rcrs_adapter.kernel.urns import AGENT_TYPES, ENTITY_KINDS, Control, Entity, urn_name
+from rcrs_adapter.kernel.urns import AGENT_TYPES, ENTITY_KINDS, HUMAN_ENTITIES, Control, Entity, urn_name
 from rcrs_adapter.sim.api import Agent, AgentFactory, StaticMap
 from rcrs_adapter.sim.kernel import cfg_int
 from rcrs_adapter.sim.scenario import random_stream
@@ -141,8 +141,9 @@ def _open(options: ClientOptions) -> socket.socket:
     return sock
 
 
-def _handshake_reply(sock: socket.socket, request_id: int, options: ClientOptions) -> tuple[m.Message, MessageProto]:
-    """Wait for the kernel's answer to AKConnect ``request_id``."""
+def _handshake_reply(sock: socket.socket, request_id: int, options: ClientOptions) -> MessageProto:
+    """Wait for the kernel's answer (KAConnectOK or KAConnectError) to AKConnect
+    ``request_id``."""
     deadline = _time.monotonic() + options.timeout
     while True:
         remaining = deadline - _time.monotonic()
@@ -152,41 +153,49 @@ def _handshake_reply(sock: socket.socket, request_id: int, options: ClientOption
         if proto.urn not in (Control.KA_CONNECT_OK, Control.KA_CONNECT_ERROR):
             log.debug("ignoring %s before the connect answer", urn_name(proto.urn))
             continue
-        reply = m.decode(proto)
-        if reply.request_id != request_id:  # type: ignore[union-attr]
-            log.debug("ignoring the answer to request %s", reply.request_id)  # type: ignore[union-attr]
+        answered = m.take(proto, m.CC.REQUEST_ID, "intValue")
+        if answered != request_id:
+            log.debug("ignoring the answer to request %s", answered)
             continue
-        return reply, proto
+        return proto
 
 
-class _StaticMaps:
-    """Every agent of a kernel is sent the same world: build its StaticMap once, so
-    the agents share it (and the path planners and clusterings cached on it), as
-    they do in the bundled simulator."""
+class _Worlds:
+    """Every agent of a kernel is sent the same world: decode it and build its
+    StaticMap once, so the agents share it (and the path planners and clusterings
+    cached on it), as they do in the bundled simulator."""
 
-    def __init__(self) -> None:
-        self._maps: dict[bytes, StaticMap] = {}
+    def __init__(self, extra: Mapping[str, str]) -> None:
+        self.extra = dict(extra)
+        self._seen: dict[bytes, tuple[tuple[m.EntityData, ...], Mapping[str, str], StaticMap]] = {}
+        #: the humans among the entities of each world (what a Perceiver starts from)
+        self.humans: dict[int, tuple[m.EntityData, ...]] = {}
 
-    def get(self, proto: MessageProto, reply: m.KAConnectOK, extra: Mapping[str, str]) -> StaticMap:
+    def connect_ok(self, proto: MessageProto) -> tuple[m.KAConnectOK, StaticMap]:
         digest = hashlib.sha256()
-        for key in sorted(proto.components):
-            if key != m.CC.AGENT_ID and key != m.CC.REQUEST_ID:
+        for key in (m.CC.ENTITIES, m.CC.AGENT_CONFIG):
+            if key in proto.components:
                 digest.update(proto.components[key].SerializeToString(deterministic=True))
-        for k, v in sorted(extra.items()):
-            digest.update(f"{k}={v}\n".encode())
-        key = digest.digest()
-        static_map = self._maps.get(key)
-        if static_map is None:
-            static_map = static_map_from_entities(reply.entities, {**reply.config, **extra})
-            self._maps[key] = static_map
-        return static_map
+            digest.update(b"|")
+        seen = self._seen.get(digest.digest())
+        if seen is None:
+            reply = m.decode(proto)
+            assert isinstance(reply, m.KAConnectOK)
+            static_map = static_map_from_entities(reply.entities, {**reply.config, **self.extra})
+            self._seen[digest.digest()] = (reply.entities, reply.config, static_map)
+            self.humans[id(static_map)] = tuple(e for e in reply.entities if e.urn in HUMAN_ENTITIES)
+            return reply, static_map
+        entities, config, static_map = seen
+        reply = m.KAConnectOK(m.take(proto, m.CC.REQUEST_ID, "intValue"), m.take(proto, m.CC.AGENT_ID, "entityID"),
+                              entities, config)
+        return reply, static_map
 
 
 def connect_agents(factory: AgentFactory, options: ClientOptions) -> list[AgentSession]:
     """Take every free entity of ``options.types`` (up to ``max_agents``) and build
     its agent. Raises ConnectRefused when nothing listens or no entity was free."""
     sessions: list[AgentSession] = []
-    maps = _StaticMaps()
+    worlds = _Worlds(options.extra_config)
     request_id = 0
     reasons: list[str] = []
     try:
@@ -197,14 +206,16 @@ def connect_agents(factory: AgentFactory, options: ClientOptions) -> list[AgentS
                 sock = _open(options)
                 try:
                     write_frame(sock, m.encode(m.AKConnect(request_id, f"{options.name} {type_name}", (int(urn),))))
-                    reply, proto = _handshake_reply(sock, request_id, options)
-                    if isinstance(reply, m.KAConnectError):
-                        reasons.append(f"{type_name}: {reply.reason}")
-                        log.info("no more %s entities (the kernel said: %s)", type_name, reply.reason)
+                    proto = _handshake_reply(sock, request_id, options)
+                    if proto.urn == Control.KA_CONNECT_ERROR:
+                        reason = m.take(proto, m.CC.REASON, "stringValue")
+                        reasons.append(f"{type_name}: {reason}")
+                        log.info("no more %s entities (the kernel said: %s)", type_name, reason)
                         sock.close()
                         break
-                    assert isinstance(reply, m.KAConnectOK)
-                    sessions.append(_start_session(sock, reply, proto, factory, options, maps))
+                    reply, static_map = worlds.connect_ok(proto)
+                    sessions.append(_start_session(sock, reply, static_map, worlds.humans[id(static_map)],
+                                                   factory, options))
                 except BaseException:
                     sock.close()
                     raise
@@ -219,17 +230,16 @@ def connect_agents(factory: AgentFactory, options: ClientOptions) -> list[AgentS
     return sessions
 
 
-def _start_session(sock: socket.socket, reply: m.KAConnectOK, proto: MessageProto, factory: AgentFactory,
-                   options: ClientOptions, maps: _StaticMaps) -> AgentSession:
-    static_map = maps.get(proto, reply, options.extra_config)
+def _start_session(sock: socket.socket, reply: m.KAConnectOK, static_map: StaticMap,
+                   humans: tuple[m.EntityData, ...], factory: AgentFactory, options: ClientOptions) -> AgentSession:
     agent_id = reply.agent_id
-    entity = next((e for e in reply.entities if e.id == agent_id), None)
+    entity = next((e for e in humans if e.id == agent_id), None)
     if entity is None or entity.urn not in ENTITY_KINDS:
-        raise ProtocolError(f"KAConnectOK grants entity {agent_id}, which is not among its entities")
+        raise ProtocolError(f"KAConnectOK grants entity {agent_id}, which is no human among the entities it sent")
     kind = ENTITY_KINDS[Entity(entity.urn)]
     seed = options.seed if options.seed is not None else cfg_int(static_map.config, "random.seed", 1)
     agent = factory(agent_id, kind, static_map, agent_seed(seed, agent_id))
-    perceiver = Perceiver(agent_id, reply.entities, static_map.config)
+    perceiver = Perceiver(agent_id, humans, static_map.config)
     write_frame(sock, m.encode(m.AKAcknowledge(reply.request_id, agent_id)))
     think_ms = cfg_int(static_map.config, "kernel.agents.think-time", DEFAULT_THINK_TIME_MS)
     log.info("connected %s %d (think time %d ms)", kind, agent_id, think_ms)

@@ -59,6 +59,7 @@ __all__ = [
     "Message",
     "encode",
     "decode",
+    "take",
     "encode_entity",
     "decode_entity",
 ]
@@ -251,7 +252,10 @@ def _put(proto: rcrs_pb2.MessageProto, key: int, kind: str, value: Any) -> None:
         raise AssertionError(kind)
 
 
-def _take(proto: rcrs_pb2.MessageProto, key: int, kind: str, *, optional: bool = False) -> Any:
+def take(proto: rcrs_pb2.MessageProto, key: int, kind: str, *, optional: bool = False) -> Any:
+    """The value of component ``key`` of ``proto``, which must hold the field
+    ``kind``; ProtocolError when it is missing (unless ``optional``: None) or holds
+    another field."""
     where = urn_name(proto.urn)
     if int(key) not in proto.components:
         if optional:
@@ -494,7 +498,7 @@ def decode(proto: rcrs_pb2.MessageProto) -> Message:
         raise ProtocolError(f"unknown message {urn_name(proto.urn)}")
     values: dict[str, Any] = {}
     for attribute, key, kind in cls.LAYOUT:
-        value = _take(proto, key, kind, optional=(cls, key) in _OPTIONAL)
+        value = take(proto, key, kind, optional=(cls, key) in _OPTIONAL)
         if value is not None:
             values[attribute] = value
     if cls is KASense and "hearing" in values:

@@ -26,6 +26,7 @@ from typing import Any
 from rcrs_adapter.kernel import messages as m
 from rcrs_adapter.kernel.errors import KernelError
 from rcrs_adapter.kernel.framing import encode_frame, read_frame
+from rcrs_adapter.kernel.rcrs_pb2 import MessageProto
 from rcrs_adapter.kernel.translate import (
     KIND_ENTITIES,
     change_set_from_observation,
@@ -48,6 +49,7 @@ class SimWorld:
         self.observations: dict[int, Observation] = env.reset(seed=seed)
         #: every observation the kernel sensed from, by (agent, time)
         self.sensed: dict[tuple[int, int], Observation] = {}
+        self._entities: tuple[m.EntityData, ...] | None = None
 
     @property
     def agents(self) -> dict[int, int]:
@@ -55,7 +57,11 @@ class SimWorld:
         return {a: int(KIND_ENTITIES[o.me.kind]) for a, o in sorted(self.observations.items())}
 
     def entities(self) -> tuple[m.EntityData, ...]:
-        return entities_from_static_map(self.env.static_map, [o.me for o in self.observations.values()])
+        """The connect-time world (the state at t = 1; built once)."""
+        if self._entities is None:
+            self._entities = entities_from_static_map(self.env.static_map,
+                                                      [o.me for o in self.observations.values()])
+        return self._entities
 
     def config(self) -> dict[str, str]:
         return dict(self.env.static_map.config)
@@ -111,6 +117,7 @@ class MiniKernel:
         self.port = self._server.getsockname()[1]
         self._inbox: queue.Queue[tuple[_Connection, Any]] = queue.Queue()
         self._connections: list[_Connection] = []
+        self._ok_template: MessageProto | None = None
         self._free = {a: urn for a, urn in self.world.agents.items() if self.offer is None or a in self.offer}
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._main, name="minikernel", daemon=True)
@@ -218,9 +225,18 @@ class MiniKernel:
             agent_id = wanted[0]
             del self._free[agent_id]
             connection.agent_id, connection.request_id = agent_id, message.request_id
-            config = {**self.world.config(), "kernel.agents.think-time": str(int(self.think_time_s * 1000)),
-                      "kernel.timesteps": str(self.cycles), **self.config_overrides}
-            self._send(connection, m.KAConnectOK(message.request_id, agent_id, self.world.entities(), config))
+            if self._ok_template is None:  # the world is the same for everyone: encode it once
+                config = {**self.world.config(), "kernel.agents.think-time": str(int(self.think_time_s * 1000)),
+                          "kernel.timesteps": str(self.cycles), **self.config_overrides}
+                self._ok_template = m.encode(m.KAConnectOK(0, 0, self.world.entities(), config))
+            reply = MessageProto()
+            reply.CopyFrom(self._ok_template)
+            reply.components[m.CC.REQUEST_ID].intValue = message.request_id
+            reply.components[m.CC.AGENT_ID].entityID = agent_id
+            try:
+                connection.sock.sendall(encode_frame(reply))
+            except OSError:
+                pass
         elif isinstance(message, m.AKAcknowledge):
             assert message.agent_id == connection.agent_id and message.request_id == connection.request_id
             connection.acknowledged = True
