@@ -49,6 +49,7 @@ def _hypothesis_setup_hook() -> None:
     hst.register_type_strategy(_TaskStructure, lambda _type: globals()["task_structures"]())
 
 
+import functools
 import math
 import re
 from collections.abc import Sequence
@@ -88,6 +89,32 @@ NODE_NLE_KINDS = ("enables", "disables", "facilitates", "hinders")
 RESOURCE_NLE_KINDS = ("limits", "consumes", "produces")
 _AND_LIKE = {"q_min", "q_sum_all", "q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"}
 _SEQ = {"q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"}
+
+
+# -- building blocks, made once: building strategies inside every draw is slow -------------------
+_BOOLS = st.booleans()
+_ALL_QAFS = st.sampled_from(QAFS)
+
+
+@functools.lru_cache(maxsize=None)
+def _ints(lo: int, hi: int) -> SearchStrategy[int]:
+    return st.integers(lo, hi)
+
+
+@functools.lru_cache(maxsize=None)
+def _unique_lists(lo: int, hi: int, min_size: int, max_size: int) -> SearchStrategy[list[int]]:
+    return st.lists(st.integers(lo, hi), min_size=min_size, max_size=max_size, unique=True)
+
+
+@functools.lru_cache(maxsize=None)
+def _weights(n: int) -> SearchStrategy[list[int]]:
+    """``n`` integer weights from 1 to 9 (shrinking toward equal weights of 1)."""
+    return st.lists(st.integers(1, 9), min_size=n, max_size=n)
+
+
+@functools.lru_cache(maxsize=None)
+def _default_distributions(min_value: float, max_value: float, max_size: int, decimals: int = 0) -> SearchStrategy[Distribution]:
+    return distributions(min_value=min_value, max_value=max_value, max_size=max_size, decimals=decimals)
 
 
 # -- argument checks (run when drawing) -----------------------------------------------------------
@@ -163,11 +190,9 @@ def distributions(
         raise InvalidArgument(
             f"min_size={min_size} distinct values do not fit in [{min_value}, {max_value}]"
         )
-    steps = draw(
-        st.lists(st.integers(lo, hi), min_size=min_size, max_size=min(max_size, hi - lo + 1), unique=True)
-    )
+    steps = draw(_unique_lists(lo, hi, min_size, min(max_size, hi - lo + 1)))
     values = [s / scale if decimals else float(s) for s in steps]
-    weights = draw(st.lists(st.integers(1, 9), min_size=len(values), max_size=len(values)))
+    weights = draw(_weights(len(values)))
     return Distribution(values, _probabilities(weights))
 
 
@@ -180,9 +205,9 @@ def _qdc(
         if s is not None:
             _check_strategy(name, s)
     return (
-        quality if quality is not None else distributions(min_value=0, max_value=50, max_size=3),
-        duration if duration is not None else distributions(min_value=1, max_value=10, max_size=3),
-        cost if cost is not None else distributions(min_value=0, max_value=10, max_size=2),
+        quality if quality is not None else _default_distributions(0, 50, 3),
+        duration if duration is not None else _default_distributions(1, 10, 3),
+        cost if cost is not None else _default_distributions(0, 10, 2),
     )
 
 
@@ -210,8 +235,8 @@ def _outcome_tuple(
     draw: Any, q: SearchStrategy[Distribution], d: SearchStrategy[Distribution],
     c: SearchStrategy[Distribution], min_outcomes: int, max_outcomes: int,
 ) -> tuple[Outcome, ...]:
-    n = draw(st.integers(min_outcomes, max_outcomes))
-    densities = _probabilities(draw(st.lists(st.integers(1, 9), min_size=n, max_size=n)))
+    n = draw(_ints(min_outcomes, max_outcomes))
+    densities = _probabilities(draw(_weights(n)))
     return tuple(
         Outcome(name=f"o{i}", density=p, quality=draw(q), duration=draw(d), cost=draw(c))
         for i, p in enumerate(densities)
@@ -242,17 +267,17 @@ def methods(
 
 # -- task structures ------------------------------------------------------------------------------
 def _nle(draw: Any, kind: str, label: str, source: str, target: str) -> NLE:
-    power = distributions(min_value=0.1, max_value=0.9, max_size=2, decimals=1)
+    power = _default_distributions(0.1, 0.9, 2, 1)
     extra: dict[str, Any] = {}
     if kind in ("facilitates", "hinders", "limits"):
         extra = {"quality_power": draw(power), "duration_power": draw(power), "cost_power": draw(power)}
     if kind in ("consumes", "produces"):
         extra = {
-            "amount": draw(distributions(min_value=1, max_value=5, max_size=2)),
-            "model": draw(st.sampled_from(("duration_independent", "per_time_unit"))),
+            "amount": draw(_default_distributions(1, 5, 2)),
+            "model": ("duration_independent", "per_time_unit")[draw(_ints(0, 1))],
         }
-    if kind in ("enables", "disables", "facilitates", "hinders") and draw(st.booleans()):
-        extra["delay"] = draw(distributions(min_value=1, max_value=3, max_size=2))
+    if kind in ("enables", "disables", "facilitates", "hinders") and draw(_BOOLS):
+        extra["delay"] = draw(_default_distributions(1, 3, 2))
     return NLE(kind, label, source, target, **extra)
 
 
@@ -267,10 +292,10 @@ def _windows(
         p = parent[label]
         est, dl = effective[p] if p is not None else (0.0, math.inf)
         mine: tuple[float | None, float | None] = (None, None)
-        if draw(st.booleans()):
+        if draw(_BOOLS):
             room = (dl - need[label] - est) if math.isfinite(dl) else 20.0
-            new_est = est + draw(st.integers(0, int(room))) if room >= 1 else est
-            slack = draw(st.integers(0, 30))
+            new_est = est + draw(_ints(0, int(room))) if room >= 1 else est
+            slack = draw(_ints(0, 30))
             new_dl = min(dl, new_est + need[label] + slack)
             mine = (new_est if new_est > 0 else None, new_dl)
             est, dl = new_est, new_dl
@@ -351,7 +376,7 @@ def task_structures(
     if bad or isinstance(nle_kinds, str):
         raise InvalidArgument(f"nle_kinds={nle_kinds!r}: unknown kinds; choose from {NLE_KINDS}")
     if qafs is None:
-        qafs = st.sampled_from(QAFS)
+        qafs = _ALL_QAFS
     _check_strategy("qafs", qafs)
     q, d, c = _qdc(quality, duration, cost)
 
@@ -378,7 +403,7 @@ def task_structures(
         childless = sum(1 for i, k in enumerate(kind) if k == "task" and not children[i])
         return tasks, methods_now, childless
 
-    steps = draw(st.integers(0, max_tasks + max_methods))
+    steps = draw(_ints(0, max_tasks + max_methods))
     for _ in range(steps):
         tasks, n_methods, pending = counts()
         options: list[tuple[int, str]] = []
@@ -397,7 +422,7 @@ def task_structures(
                 options.append((p, "task"))
         if not options:
             break
-        p, k = options[draw(st.integers(0, len(options) - 1))]
+        p, k = options[draw(_ints(0, len(options) - 1))]
         add(k, p)
     for i in range(len(kind)):  # a method for every task still without children
         if kind[i] == "task" and not children[i]:
@@ -413,9 +438,9 @@ def task_structures(
         else:
             labels.append(f"M{n_m}")
             n_m += 1
-    agents = [f"A{i}" for i in range(draw(st.integers(min_agents, max_agents)))]
+    agents = [f"A{i}" for i in range(draw(_ints(min_agents, max_agents)))]
     method_ids = [i for i, k in enumerate(kind) if k == "method"]
-    agent_of = {i: agents[draw(st.integers(0, len(agents) - 1))] for i in method_ids}
+    agent_of = {i: agents[draw(_ints(0, len(agents) - 1))] for i in method_ids}
     outcomes_of = {i: _outcome_tuple(draw, q, d, c, 1, max_outcomes) for i in method_ids}
     qaf_of = {i: draw(qafs) for i, k in enumerate(kind) if k == "task"}
     bad_qafs = {x for x in qaf_of.values() if x not in QAFS and x not in QAF_ALIASES}
@@ -438,10 +463,10 @@ def task_structures(
 
     # 4. resources and relations
     resources = []
-    for r in range(draw(st.integers(min_resources, max_resources))):
-        consumable = draw(st.booleans())
-        state = float(draw(st.integers(0, 20)))
-        overloaded = state + draw(st.integers(1, 20))
+    for r in range(draw(_ints(min_resources, max_resources))):
+        consumable = draw(_BOOLS)
+        state = float(draw(_ints(0, 20)))
+        overloaded = state + draw(_ints(1, 20))
         resources.append(Resource(f"R{r}", consumable=consumable, state=state,
                                   depleted_at=0.0, overloaded_at=float(overloaded)))
     node_kinds = [k for k in NLE_KINDS if k in nle_kinds and k in NODE_NLE_KINDS]
@@ -450,21 +475,21 @@ def task_structures(
     nles: list[NLE] = []
     if available:
         limit = max_nles if max_nles is not None else 2 * len(method_ids)
-        for n in range(draw(st.integers(0, limit))):
-            k = draw(st.sampled_from(available))
+        for n in range(draw(_ints(0, limit))):
+            k = available[draw(_ints(0, len(available) - 1))]
             if k in NODE_NLE_KINDS:
-                a = draw(st.integers(0, len(method_ids) - 2))
-                b = draw(st.integers(a + 1, len(method_ids) - 1))
+                a = draw(_ints(0, len(method_ids) - 2))
+                b = draw(_ints(a + 1, len(method_ids) - 1))
                 src, dst = labels[method_ids[a]], labels[method_ids[b]]
             else:
-                res = resources[draw(st.integers(0, len(resources) - 1))].label
-                m = labels[method_ids[draw(st.integers(0, len(method_ids) - 1))]]
+                res = resources[draw(_ints(0, len(resources) - 1))].label
+                m = labels[method_ids[draw(_ints(0, len(method_ids) - 1))]]
                 src, dst = (res, m) if k == "limits" else (m, res)
             nles.append(_nle(draw, k, f"N{n}", src, dst))
 
     # 5. the forms, in a readable order: agents, tree (parents first), resources, NLEs
     forms: list[Any] = [Agent(a) for a in agents]
-    is_group = draw(st.booleans())
+    is_group = draw(_BOOLS)
     for i, k in enumerate(kind):
         est, dl = window_of.get(i, (None, None))
         sup = (labels[parent[i]],) if parent[i] is not None else ()  # type: ignore[index]
@@ -476,7 +501,7 @@ def task_structures(
             forms.append(Method(labels[i], agent=agent_of[i], supertasks=sup,
                                 outcomes=outcomes_of[i], earliest_start_time=est, deadline=dl))
     forms += resources + nles
-    version = draw(st.sampled_from((None, "V2_0")))
+    version = (None, "V2_0")[draw(_ints(0, 1))]
     return TaskStructure(forms=tuple(forms), version=version)
 
 
@@ -502,7 +527,7 @@ def choice_structures(
                                   max_candidates, minimum=1)
     _check_int("max_outcomes", max_outcomes, 1)
     q, d, c = _qdc(quality, duration, cost)
-    n = draw(st.integers(min_candidates, max_candidates))
+    n = draw(_ints(min_candidates, max_candidates))
     names = tuple(f"Candidate-{i + 1}" for i in range(n))
     forms: list[Any] = [
         Agent("A0"),
@@ -552,10 +577,10 @@ def schedules(draw: Any, structure: TaskStructure, *, max_idle: int = 2) -> Any:
         if task.qaf in _AND_LIKE:
             chosen = kids
         elif task.qaf == "q_exactly_one":
-            chosen = [kids[draw(st.integers(0, len(kids) - 1))]]
+            chosen = [kids[draw(_ints(0, len(kids) - 1))]]
         else:
-            first = draw(st.integers(0, len(kids) - 1))
-            chosen = [k for i, k in enumerate(kids) if i == first or draw(st.booleans())]
+            first = draw(_ints(0, len(kids) - 1))
+            chosen = [k for i, k in enumerate(kids) if i == first or draw(_BOOLS)]
         out: set[str] = set()
         for k in chosen:
             out |= pick(k)
@@ -563,9 +588,9 @@ def schedules(draw: Any, structure: TaskStructure, *, max_idle: int = 2) -> Any:
 
     chosen = pick(root)
     order_hint = {m: i for i, m in enumerate(structure.methods)}
-    idle = {m: draw(st.integers(0, max_idle)) for m in sorted(chosen, key=order_hint.__getitem__)}
+    idle = {m: draw(_ints(0, max_idle)) for m in sorted(chosen, key=order_hint.__getitem__)}
     # Random priorities decide ties between methods ready at once.
-    priority = {m: draw(st.integers(0, len(chosen))) for m in sorted(chosen, key=order_hint.__getitem__)}
+    priority = {m: draw(_ints(0, len(chosen))) for m in sorted(chosen, key=order_hint.__getitem__)}
 
     while True:
         sched = _timed(structure, chosen, idle, priority, order_hint, root, Schedule,
@@ -721,33 +746,40 @@ def _parse_sexprs(text: str) -> list[Any]:
     return stack[0]
 
 
-@st.composite
+_INDENTS = st.sampled_from(("  ", "\t", "    ", " "))
+_SEPARATORS = st.sampled_from((" ", "  ", "\t"))
+_COMMENT_LINES = st.sampled_from(_COMMENTS)
+_FORM_GAPS = st.sampled_from(("\n", "\n\n", "\n \n"))
+
+
 def _emit(draw: Any, node: Any, depth: int, top_form: bool, comments: bool, dialects: bool) -> str:
+    """One parsed form written back with drawn spacing, field order, comments and dialect."""
     if not isinstance(node, list):
         return node
     items = list(node)
     head = items[0] if items and isinstance(items[0], str) else None
-    if top_form and dialects and head == "spec_consumes" and draw(st.booleans()):
+    if top_form and dialects and head == "spec_consumes" and draw(_BOOLS):
         items[0] = "spec_uses"
     if top_form and len(items) > 2:
         # field order is free inside a form; keep the kind first
         rest = items[1:]
         perm = draw(st.permutations(range(len(rest))))
         items = [items[0]] + [rest[i] for i in perm]
-    if dialects and head == "qaf" and len(items) == 2 and items[1] in _CANONICAL_TO_ALIAS and draw(st.booleans()):
+    if dialects and head == "qaf" and len(items) == 2 and items[1] in _CANONICAL_TO_ALIAS and draw(_BOOLS):
         items[1] = _CANONICAL_TO_ALIAS[items[1]]
-    parts = [draw(_emit(x, depth + 1, False, comments, dialects)) for x in items]
-    if dialects and head in _LIST_FIELDS and len(parts) > 2 and draw(st.booleans()):
+    parts = [_emit(draw, x, depth + 1, False, comments, dialects) for x in items]
+    if dialects and head in _LIST_FIELDS and len(parts) > 2 and draw(_BOOLS):
         return "(" + parts[0] + " " + ", ".join(parts[1:]) + ")"
     if any(isinstance(x, list) for x in items) and depth < 3:
-        pad = "\n" + draw(st.sampled_from(("  ", "\t", "    ", " "))) * (depth + 1)
+        pad = "\n" + draw(_INDENTS) * (depth + 1)
         out = "(" + parts[0]
         for p in parts[1:]:
-            if comments and draw(st.integers(0, 5)) == 0:
-                out += pad + draw(st.sampled_from(_COMMENTS))
+            if comments and draw(_ints(0, 5)) == 0:
+                out += pad + draw(_COMMENT_LINES)
             out += pad + p
-        return out + draw(st.sampled_from(("\n" + "  " * depth + ")", ")", " )")))
-    return "(" + draw(st.sampled_from((" ", "  ", "\t"))).join(parts) + ")"
+        closing = ("\n" + "  " * depth + ")", ")", " )")
+        return out + closing[draw(_ints(0, 2))]
+    return "(" + draw(_SEPARATORS).join(parts) + ")"
 
 
 @st.composite
@@ -776,10 +808,10 @@ def taems_texts(
     structure = draw(structures)
     forms = _parse_sexprs(dumps(structure))
     chunks = []
-    if comments and draw(st.booleans()):
-        chunks.append(draw(st.sampled_from(_COMMENTS)))
+    if comments and draw(_BOOLS):
+        chunks.append(draw(_COMMENT_LINES))
     for form in forms:
-        chunks.append(draw(_emit(form, 0, True, comments, dialects)))
-        if comments and draw(st.integers(0, 3)) == 0:
-            chunks.append(draw(st.sampled_from(_COMMENTS)))
-    return draw(st.sampled_from(("\n", "\n\n", "\n \n"))).join(chunks) + "\n"
+        chunks.append(_emit(draw, form, 0, True, comments, dialects))
+        if comments and draw(_ints(0, 3)) == 0:
+            chunks.append(draw(_COMMENT_LINES))
+    return draw(_FORM_GAPS).join(chunks) + "\n"

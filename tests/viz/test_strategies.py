@@ -1,0 +1,218 @@
+"""taems.strategies: validity, round trips, shrinking, house style, the entry point."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import warnings
+
+import pytest
+from hypothesis import HealthCheck, Phase, find, given, settings
+from hypothesis import strategies as st
+from hypothesis.errors import InvalidArgument
+
+import taems
+from taems.model import NLE_KINDS, Method, Task, TaskStructure
+from taems.model.validate import check
+from taems.strategies import (
+    choice_structures,
+    distributions,
+    methods,
+    outcomes,
+    schedules,
+    taems_texts,
+    task_structures,
+)
+from taems.testing import check_schedule
+
+FAST = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+
+@FAST
+@given(task_structures())
+def test_structures_validate_cleanly_and_round_trip(s: TaskStructure) -> None:
+    assert check(s) == []  # no errors and no warnings
+    text = taems.dumps(s)
+    back = taems.loads(text)
+    assert back == s
+    assert taems.dumps(back) == text
+
+
+@FAST
+@given(task_structures(max_depth=4, max_children=2, max_tasks=6, max_methods=6, min_resources=1,
+                       max_resources=2, max_nles=10, max_agents=1))
+def test_configured_structures_keep_their_bounds(s: TaskStructure) -> None:
+    assert len(s.methods) <= 6 and len(s.tasks) <= 6 and len(s.nles) <= 10
+    assert all(len(s.children(t)) <= 2 for t in s.tasks)
+    assert len(s.resources) >= 1 and s.agents == ("A0",)
+
+    def depth(label: str) -> int:
+        return 0 if not s.parents(label) else 1 + depth(s.parents(label)[0])
+
+    assert max(depth(m) for m in s.methods) <= 4
+    assert check(s) == []
+
+
+@FAST
+@given(task_structures(min_depth=3, nle_kinds=("enables",), qafs=st.just("q_seq_sum"), windows=False))
+def test_depth_kinds_and_qafs_are_honoured(s: TaskStructure) -> None:
+    assert {n.kind for n in s.nles} <= {"enables"}
+    assert {t.qaf for t in s.tasks.values()} == {"q_seq_sum"}
+    assert all(n.earliest_start_time is None and n.deadline is None for n in [*s.tasks.values(), *s.methods.values()])
+    deepest = max(len(_path(s, m)) for m in s.methods)
+    assert deepest >= 3
+
+
+def _path(s: TaskStructure, label: str) -> list[str]:
+    out = []
+    while s.parents(label):
+        label = s.parents(label)[0]
+        out.append(label)
+    return out
+
+
+@FAST
+@given(task_structures())
+def test_nles_between_methods_only_run_forward(s: TaskStructure) -> None:
+    order = {m: i for i, m in enumerate(s.methods)}
+    for n in s.nles:
+        if n.source in order and n.target in order:
+            assert order[n.source] < order[n.target]
+
+
+@FAST
+@given(choice_structures(min_candidates=2, max_candidates=6))
+def test_choice_structures_have_the_template_shape(s: TaskStructure) -> None:
+    root = s.task(s.root())
+    assert root.qaf == "q_seq_sum" and root.is_group
+    (choose,) = s.children(root.label)
+    assert s.task(choose).qaf == "q_exactly_one"
+    assert 2 <= len(s.children(choose)) <= 6
+    assert all(isinstance(s.node(c), Method) for c in s.children(choose))
+    assert check(s) == [] and taems.loads(taems.dumps(s)) == s
+
+
+@FAST
+@given(st.data())
+def test_texts_read_back_to_the_structure(data: st.DataObject) -> None:
+    s = data.draw(task_structures())
+    text = data.draw(taems_texts(st.just(s)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # dialect variation is standard: no warnings
+        assert taems.loads(text) == s
+
+
+# no explain phase: it re-runs a found example hundreds of times to annotate it
+QUIET = settings(database=None, max_examples=300, phases=[Phase.generate, Phase.shrink])
+
+
+def _collect(strategy: st.SearchStrategy[object], probe: object, n: int = 40) -> set[object]:
+    """What ``probe(value)`` returns, united over ``n`` drawn values (no shrinking)."""
+    seen: set[object] = set()
+
+    @settings(max_examples=n, database=None, deadline=None, suppress_health_check=list(HealthCheck))
+    @given(strategy)
+    def run(value: object) -> None:
+        seen.update(probe(value))  # type: ignore[operator]
+
+    run()
+    return seen
+
+
+def test_texts_show_comments_and_dialects() -> None:
+    pieces = (";;", "%", "q_and", "q_or", "spec_uses", ", ")
+    strategy = taems_texts(task_structures(min_resources=1, nle_kinds=("consumes",),
+                                           qafs=st.sampled_from(["q_min", "q_max"])))
+    assert _collect(strategy, lambda text: {p for p in pieces if p in text}) == set(pieces)
+
+
+@FAST
+@given(st.data())
+def test_drawn_schedules_pass_the_checks(data: st.DataObject) -> None:
+    s = data.draw(task_structures())
+    check_schedule(s, data.draw(schedules(s)))
+
+
+@FAST
+@given(distributions(min_value=2, max_value=9, min_size=2, max_size=3, decimals=1))
+def test_distributions(d: taems.Distribution) -> None:
+    assert 2 <= len(d) <= 3 and abs(d.total() - 1) < 1e-12
+    assert all(2 <= v <= 9 and round(v, 1) == v for v in d.values)
+
+
+@FAST
+@given(methods(min_outcomes=2, max_outcomes=3, agent="Z"), outcomes())
+def test_methods_and_outcomes(m: Method, o: taems.Outcome) -> None:
+    assert 2 <= len(m.outcomes) <= 3 and m.agent == "Z"
+    assert abs(sum(x.density for x in m.outcomes) - 1) < 1e-12
+    assert o.density == 1.0
+
+
+def test_everything_shrinks_to_a_single_method() -> None:
+    quiet = QUIET
+    s = find(task_structures(), lambda s: True, settings=quiet)
+    assert [type(f).__name__ for f in s.forms] == ["Agent", "Task", "Method"]
+    assert s.nles == () and s.method("M0").outcomes[0].quality.is_point()
+    # asking for a relation shrinks to the smallest structure that has one
+    s = find(task_structures(nle_kinds=("enables",)), lambda s: len(s.nles) > 0, settings=quiet)
+    assert len(s.methods) == 2 and len(s.nles) == 1
+    c = find(choice_structures(), lambda s: True, settings=quiet)
+    assert len(c.methods) == 1
+
+
+@pytest.mark.parametrize(
+    "strategy",
+    [
+        task_structures(min_depth=3, max_depth=2),
+        task_structures(max_children=0),
+        task_structures(nle_kinds=("enables", "befriends")),
+        task_structures(qafs="q_min"),  # a value, not a strategy
+        task_structures(qafs=st.just("q_best")),
+        task_structures(min_depth=4, max_tasks=2),
+        distributions(min_value=5, max_value=1),
+        distributions(min_value=0, max_value=1, min_size=3),
+        choice_structures(min_candidates=0),
+        methods(max_outcomes=0),
+        outcomes(density=2.0),
+    ],
+    ids=repr,
+)
+def test_bad_arguments_raise_invalid_argument_when_drawn(strategy: st.SearchStrategy[object]) -> None:
+    # building the strategy did not raise; drawing from it does
+    with pytest.raises(InvalidArgument):
+        strategy.example()
+
+
+def test_repr_shows_how_it_was_built() -> None:
+    assert repr(task_structures(max_depth=2)) == "task_structures(max_depth=2)"
+
+
+def test_from_type_works_with_no_setup() -> None:
+    drawn = find(st.from_type(TaskStructure), lambda s: True, settings=QUIET)
+    assert isinstance(drawn, TaskStructure) and check(drawn) == []
+
+
+def test_import_taems_does_not_import_hypothesis() -> None:
+    code = "import sys, taems, taems.viz, taems.testing; assert 'hypothesis' not in sys.modules, 'imported'"
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_strategies_import_before_hypothesis() -> None:
+    # taems.strategies imports hypothesis, whose entry point imports taems.strategies
+    code = ("import taems.strategies as s; from hypothesis import strategies as st; import taems; "
+            "assert isinstance(st.from_type(taems.TaskStructure).example(), taems.TaskStructure)")
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+@FAST
+@given(task_structures())
+def test_tasks_list_their_children_and_children_name_their_parent(s: TaskStructure) -> None:
+    for t in s.tasks.values():
+        assert isinstance(t, Task)
+        for c in t.subtasks:
+            assert s.node(c).supertasks == (t.label,)
+
+
+def test_every_kind_can_be_drawn() -> None:
+    strategy = task_structures(min_resources=1, max_nles=12)
+    assert _collect(strategy, lambda s: {n.kind for n in s.nles}) == set(NLE_KINDS)
