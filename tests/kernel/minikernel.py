@@ -8,15 +8,15 @@ the deadline go into ``RescueEnv.step`` (late or wrongly stamped ones are droppe
 as RCRS's ``WrongTimeCommandFilter`` does). Every command received is recorded.
 
 Misbehaviours for the error tests: ``close_at`` closes every connection at that
-cycle without a Shutdown; ``garbage_at`` sends a malformed frame instead of the
-KASense of that cycle; ``oversize_at`` sends a frame header announcing 2 GB.
+cycle without a Shutdown; ``inject`` maps a cycle to the raw bytes sent instead of
+its KASense (a malformed frame, a header announcing 2 GB, a KASense without Time),
+or to None: send nothing and stay silent.
 """
 
 from __future__ import annotations
 
 import queue
 import socket
-import struct
 import threading
 import time
 from collections.abc import Mapping
@@ -100,8 +100,7 @@ class MiniKernel:
     config_overrides: Mapping[str, str] = field(default_factory=dict)
     start_after_errors: int = 0
     close_at: int | None = None
-    garbage_at: int | None = None
-    oversize_at: int | None = None
+    inject: Mapping[int, bytes | None] = field(default_factory=dict)
     startup_timeout_s: float = 60.0
     #: the agent entities handed out (None: all)
     offer: frozenset[int] | None = None
@@ -249,10 +248,12 @@ class MiniKernel:
     def _cycle(self, t: int) -> None:
         agents = self._agents()
         for connection in agents:
-            if t == self.garbage_at:
-                connection.sock.sendall(struct.pack(">I", 3) + b"\xff\xff\xff")
-            elif t == self.oversize_at:
-                connection.sock.sendall(struct.pack(">I", 0x7FFFFFFF))
+            if t in self.inject:
+                raw = self.inject[t]
+                if raw is None:  # stall: say nothing until stopped
+                    self._stop.wait()
+                    return
+                connection.sock.sendall(raw)
             else:
                 self._send(connection, self.world.sense(connection.agent_id, t))
         deadline = time.monotonic() + self.think_time_s

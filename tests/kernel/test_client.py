@@ -7,6 +7,9 @@ from __future__ import annotations
 import dataclasses
 import logging
 import socket
+import struct
+import subprocess
+import sys
 import time
 
 import pytest
@@ -15,12 +18,13 @@ from rcrs_adapter.cli import main
 from rcrs_adapter.kernel import messages as m
 from rcrs_adapter.kernel.client import ClientOptions, run_client
 from rcrs_adapter.kernel.framing import encode_frame
-from rcrs_adapter.kernel.errors import ConnectRefused, FrameError, KernelClosed, KernelTimeout
+from rcrs_adapter.kernel.errors import ConnectRefused, FrameError, KernelClosed, KernelTimeout, ProtocolError
 from rcrs_adapter.kernel.translate import from_kernel_command
 from rcrs_adapter.sim.agents import resolve_agents
 from rcrs_adapter.sim.api import BlockadeView, HumanView, Observation, Rest, StaticMap
 from rcrs_adapter.sim.env import RescueEnv
 from tests.conftest import RCRS_MAPS
+from tests.kernel import wire as w
 from tests.kernel.minikernel import MiniKernel, SimWorld
 
 pytestmark = pytest.mark.usefixtures("rcrs_maps_dir")
@@ -212,16 +216,46 @@ def test_kernel_closing_mid_game(capsys):
     assert err.count("\n") == 1 and "at t=2 without a Shutdown" in err
 
 
-@pytest.mark.parametrize("fault,error,text", [
-    ("garbage_at", FrameError, "malformed frame: 3 bytes that are no MessageProto"),
-    ("oversize_at", FrameError, "frame of 2147483647 bytes is larger than the limit"),
-])
-def test_bad_frames_end_the_run_with_a_clear_error(fault, error, text):
+SENSE_WITHOUT_TIME = w.frame(w.message(0x0116, {0x0202: w.comp_int("entityID", 978)}))
+
+
+@pytest.mark.parametrize("raw,error,text", [
+    (struct.pack(">I", 3) + b"\xff\xff\xff", FrameError, "malformed frame: 3 bytes that are no MessageProto"),
+    (struct.pack(">I", 0x7FFFFFFF), FrameError, "frame of 2147483647 bytes is larger than the limit"),
+    (SENSE_WITHOUT_TIME, ProtocolError, "Control.KA_SENSE: missing component ControlComponent.TIME"),
+], ids=["garbage", "oversized", "no-time"])
+def test_bad_frames_end_the_run_with_a_clear_error(raw, error, text):
     world = sim_world(cycles=4)
-    with MiniKernel(world, cycles=4, start_after_errors=1, think_time_s=1.0, **{fault: 2}) as kernel:
+    police = min(a for a, k in world.env.static_map.agents.items() if k == "police")
+    assert police == 978  # the id SENSE_WITHOUT_TIME names
+    with MiniKernel(world, cycles=4, start_after_errors=1, think_time_s=1.0, inject={2: raw}) as kernel:
         with pytest.raises(error, match=text) as caught:
             run_client(resolve_agents("null"), ClientOptions(port=kernel.port, types=("police",), timeout=20))
-    assert str(caught.value).startswith("agent ") and "t=1" in str(caught.value)
+    assert str(caught.value).startswith("agent 978, t=1: ")
+
+
+def test_kernel_falling_silent_mid_game(capsys):
+    world = sim_world(cycles=4)
+    with MiniKernel(world, cycles=4, start_after_errors=1, inject={2: None}) as kernel:
+        code = main(["connect", "--port", str(kernel.port), "--agents", "null", "--types", "police",
+                     "--timeout", "0.5"])
+    _, err = capsys.readouterr()
+    assert code == 1 and err == "rcrs connect: error: the kernel sent nothing for 0.5 s (last cycle 1)\n"
+
+
+def test_usage_errors_exit_2(capsys):
+    with pytest.raises(SystemExit) as caught:
+        main(["connect", "--types", "police,boat"])
+    assert caught.value.code == 2 and "unknown agent type 'boat'" in capsys.readouterr().err
+    assert main(["connect", "--max-agents", "0"]) == 2
+
+
+def test_the_installed_command_prints_no_traceback():
+    done = subprocess.run([sys.executable, "-m", "rcrs_adapter", "connect", "--port", str(_free_port()),
+                           "--timeout", "5"], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 1
+    assert done.stderr.startswith("rcrs connect: error: cannot connect to the kernel at 127.0.0.1:")
+    assert "Traceback" not in done.stderr and done.stdout == ""
 
 
 def test_silent_kernel_times_out():
