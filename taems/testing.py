@@ -16,8 +16,10 @@ The invariants, with times as the schedule states them (expected start and finis
 ``one-at-a-time``
     An agent runs one method at a time: its methods' intervals do not overlap.
 ``window``
-    A method starts at or after its earliest start time and finishes by its deadline,
-    both intersected along its path from the root (SPEC 1.3).
+    A method starts at or after its earliest start time and can finish by its
+    deadline (its start plus its shortest possible duration), both intersected
+    along its path from the root (SPEC 1.3). Its expected finish may be later: a
+    scheduler may take the chance that it finishes in time.
 ``enables``
     A method below the target of an ``enables`` starts only once the source is active
     (plus the delay's expected value); a source that never runs enables nothing.
@@ -193,8 +195,13 @@ def schedule_problems(structure: TaskStructure, schedule: Any) -> list[Problem]:
         if not _close_le(est, begin[m]):
             out.append(Problem("window", m, f"{m} starts at {_num(begin[m])}, before its earliest "
                                f"start time {_num(est)}"))
-        if not _close_le(end[m], dl):
-            out.append(Problem("window", m, f"{m} finishes at {_num(end[m])}, after its deadline {_num(dl)}"))
+        # durations are uncertain: the method must be able to make its deadline, that is
+        # finish by it with its shortest duration (its expected finish may be later)
+        shortest = min((o.duration.min_value() for o in structure.method(m).outcomes if o.density > 0),
+                       default=0.0)
+        if not _close_le(begin[m] + shortest, dl):
+            out.append(Problem("window", m, f"{m} starts at {_num(begin[m])} and takes at least "
+                               f"{_num(shortest)}: it cannot finish by its deadline {_num(dl)}"))
 
     # enables and disables
     active = activation_times(structure, end)
