@@ -321,3 +321,29 @@ def test_slow_and_failing_agents_are_logged_not_fatal(caplog):
         kernel.join()
     assert summary.shut_down and summary.failed_cycles == 1 and summary.last_time == 3
     assert any("failed at t=2: RuntimeError: bug in the agent" in r.getMessage() for r in caplog.records)
+
+
+@pytest.mark.slow
+def test_through_the_protocol_the_default_team_plays_as_in_the_simulator():
+    """30 cycles: the same commands as a direct run, up to the rounding of points to
+    whole millimetres (the wire carries int32 mm; the bundled simulator, floats)."""
+    cycles = 30
+    direct = Recorder("default")
+    env = RescueEnv(RCRS_MAPS / "test", cycles=cycles, agents=direct)
+    env.reset(seed=1)
+    while not env.done:
+        env.step()
+    world = sim_world(cycles=cycles)
+    via = Recorder("default")
+    with MiniKernel(world, cycles=cycles, start_after_errors=3) as kernel:
+        run_client(via, ClientOptions(port=kernel.port, timeout=60, seed=1))
+        kernel.join()
+    assert set(via.sent) == set(direct.sent)
+    for key, commands in direct.sent.items():
+        got = via.sent[key]
+        assert [type(c) for c in got] == [type(c) for c in commands], key
+        for a, b in zip(commands, got):
+            if getattr(a, "x", None) is not None:
+                assert abs(a.x - b.x) <= 10 and abs(a.y - b.y) <= 10, (key, a, b)
+                a, b = dataclasses.replace(a, x=0, y=0), dataclasses.replace(b, x=0, y=0)
+            assert a == b, key
