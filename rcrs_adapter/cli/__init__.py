@@ -22,6 +22,9 @@ SUBCOMMANDS = {
     "experiment": "rcrs_adapter.cli.experiment",
     "sweep": "rcrs_adapter.cli.sweep",
     "connect": "rcrs_adapter.cli.connect",
+    "render": "rcrs_adapter.cli.render",
+    "replay": "rcrs_adapter.cli.replay",
+    "plot": "rcrs_adapter.cli.plot",
 }
 
 

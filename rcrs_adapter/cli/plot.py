@@ -1,0 +1,48 @@
+"""``rcrs plot results.jsonl``: a metric per configuration and agent set, with
+95% intervals.
+
+    rcrs plot results.jsonl [--metric NAME] [--title TEXT] [--dpi D] -o fig.png|svg|pdf
+
+``results.jsonl`` holds result rows (``rcrs sweep --out``, or ``rows.jsonl`` of
+``rcrs experiment``). ``--metric`` is a row key or a dotted path
+(``milestones.first_civilian``); default ``score_paper``. Exit codes: 0 success,
+1 bad input, 2 usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+__all__ = ["add_parser", "run"]
+
+
+def add_parser(subparsers: Any) -> None:
+    parser = subparsers.add_parser("plot", help="plot a metric per configuration and agent set",
+                                   description=__doc__.split("\n\n")[0])
+    parser.add_argument("rows", metavar="RESULTS.jsonl", help="result rows (rcrs sweep / rcrs experiment)")
+    parser.add_argument("--metric", default="score_paper", metavar="NAME",
+                        help="a row key or dotted path, e.g. milestones.first_civilian (default: score_paper)")
+    parser.add_argument("--title", help="the figure's title")
+    parser.add_argument("--dpi", type=int, default=130, help="resolution of a png (default 130)")
+    parser.add_argument("-o", "--out", required=True, metavar="FILE", help="the figure to write (.png, .svg, .pdf)")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from rcrs_adapter.cli.render import FORMATS
+    from rcrs_adapter.viz.plots import PlotError, read_rows, save_metric_plot
+
+    out = Path(args.out)
+    if out.suffix.lower() not in FORMATS:
+        print(f"rcrs plot: error: -o {out}: the name must end in {', '.join(FORMATS)}", file=sys.stderr)
+        return 2
+    try:
+        save_metric_plot(read_rows(args.rows), out, args.metric, dpi=args.dpi, title=args.title)
+    except (PlotError, OSError) as err:
+        print(f"rcrs plot: error: {args.rows}: {err}" if not str(err).startswith(str(args.rows)) else
+              f"rcrs plot: error: {err}", file=sys.stderr)
+        return 1
+    return 0
