@@ -394,7 +394,7 @@ def to_dot(
         out.append(f"  {quote(n.source)} -> {quote(n.target)} {_attrs(attrs)};")
 
     if legend:
-        out.append(_legend(structure, methods, tasks, nles, colours))
+        out.append(_legend(structure, methods, tasks, nles, colours, distributions))
     out.append("}")
     return "\n".join(out) + "\n"
 
@@ -431,6 +431,7 @@ def _legend(
     tasks: list[Task],
     nles: list[NLE],
     colours: Mapping[str, str],
+    distributions: bool,
 ) -> str:
     rows = ['<tr><td colspan="2"><b>Legend</b></td></tr>']
     used = {m.agent for m in methods} | {t.agent for t in tasks}
@@ -442,7 +443,8 @@ def _legend(
         rows.append(f'<tr><td bgcolor="{NO_AGENT_COLOUR}" width="24"> </td>'
                     '<td align="left">no agent</td></tr>')
     rows.append('<tr><td colspan="2" align="left">box: task and its QAF</td></tr>')
-    rows.append('<tr><td colspan="2" align="left">rounded: method, expected Q D C</td></tr>')
+    what = "Q D C distributions" if distributions else "expected Q D C"
+    rows.append(f'<tr><td colspan="2" align="left">rounded: method, {what}</td></tr>')
     for kind in NLE_STYLES:
         if any(n.kind == kind for n in nles):
             st = NLE_STYLES[kind]
