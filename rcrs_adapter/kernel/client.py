@@ -26,6 +26,7 @@ import logging
 import selectors
 import socket
 import time as _time
+from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -275,6 +276,10 @@ def _act(session: AgentSession, sense: m.KASense, received: float) -> None:
         except TypeError as error:
             log.warning("agent %d (%s) at t=%d: %s", session.agent_id, session.kind, sense.time, error)
     session.perceiver.sent(commands)
+    if log.isEnabledFor(logging.DEBUG):
+        names = Counter(type(c).__name__ for c in commands)
+        log.debug("t=%d agent %d (%s): %s", sense.time, session.agent_id, session.kind,
+                  ", ".join(f"{n} x{k}" if k > 1 else n for n, k in names.items()) or "nothing")
     if frames:  # one write: the commands of a turn leave together
         try:
             session.sock.sendall(frames)

@@ -509,7 +509,11 @@ def decode(proto: rcrs_pb2.MessageProto) -> Message:
 
 def _decode_heard(proto: rcrs_pb2.MessageProto) -> AgentCommand | None:
     """A command in a KASense's Hearing: AKSpeak is decoded; the legacy AKSay and
-    AKTell (and anything else) are dropped."""
+    AKTell, anything else, and an AKSpeak without its components (noise must not
+    stop the listener) are dropped."""
     if proto.urn != Command.AK_SPEAK:
         return None
-    return decode(proto)  # type: ignore[return-value]
+    try:
+        return decode(proto)  # type: ignore[return-value]
+    except ProtocolError:
+        return None

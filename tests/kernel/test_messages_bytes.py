@@ -184,9 +184,13 @@ def test_unknown_message_urn_is_a_protocol_error():
         m.decode(proto)
 
 
-def test_legacy_hearing_commands_are_dropped():
+def test_legacy_and_broken_hearing_commands_are_dropped():
     ak_say = w.message(0x1305, agent_time(261, 4))
+    speak_without_channel = w.message(AK_SPEAK, {**agent_time(262, 4), MESSAGE: w.comp_bytes("rawData", b"x")})
+    speak = w.message(AK_SPEAK, {**agent_time(263, 4), CHANNEL: w.comp_int("intValue", 0),
+                                 MESSAGE: w.comp_bytes("rawData", b"")})
+    commands = b"".join(w.bytes_field(1, c) for c in (ak_say, speak_without_channel, speak))
     payload = w.message(KA_SENSE, {AGENT_ID: w.comp_int("entityID", 260), TIME: w.comp_int("intValue", 5),
-                                   HEARING: w.comp_bytes("commandList", w.bytes_field(1, ak_say))})
+                                   HEARING: w.comp_bytes("commandList", commands)})
     (proto,) = FrameReader().feed(w.frame(payload))
-    assert m.decode(proto).hearing == ()
+    assert m.decode(proto).hearing == (m.AKSpeak(263, 4, channel=0, data=b""),)
