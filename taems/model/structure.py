@@ -119,6 +119,8 @@ class Outcome:
     cost: Distribution = field(default_factory=lambda: Distribution.point(0.0))
     #: True when the text wrote a single unnamed ``(outcome ...)`` block.
     unnamed: bool = field(default=False, compare=False)
+    #: Unknown fields of the outcome block, kept so they round-trip in place.
+    attributes: tuple[Attribute, ...] = ()
     span: Span | None = field(default=None, compare=False, repr=False)
 
     @classmethod
@@ -269,6 +271,8 @@ class Criteria:
 
     sliders: tuple[tuple[str, float], ...] = ()
     label: str | None = None
+    #: Unknown fields of the form, kept so they round-trip.
+    attributes: tuple[Attribute, ...] = ()
     span: Span | None = field(default=None, compare=False, repr=False)
 
     def get(self, name: str, default: float = 0.0) -> float:
