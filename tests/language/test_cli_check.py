@@ -1,0 +1,116 @@
+"""``taems check``: text and JSON output and exit codes, run as a real subprocess."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import CORPUS, ROOT
+
+AISIM = CORPUS / "GottBott__AISim"
+ITEMS = AISIM / "tags/0.3/doc/Items"
+NEWTAEMS = AISIM / "tags/1.0/runFiles/newtaemsTest.ctaems"
+ENABLES = AISIM / "tags/1.0/runFiles/TestEnables.ctaems"
+GENERATOR = CORPUS / "mattsap__CTAEMSTaskGeneration/CTAEMSTaskGeneration/Samples/2.output"
+KEYS = {"file", "line", "col", "end_line", "end_col", "severity", "code", "message"}
+
+pytestmark = pytest.mark.skipif(not CORPUS.is_dir(), reason="../shared/corpus is not beside the checkout")
+
+
+def check(*args: object) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "taems", "check", *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=120,
+    )
+
+
+def test_clean_file_exits_0() -> None:
+    r = check(ENABLES)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == ""
+    assert r.stderr.strip() == "checked 1 file: 0 errors, 0 warnings"
+
+
+def test_warnings_alone_exit_0_and_are_shown() -> None:
+    r = check(NEWTAEMS)
+    assert r.returncode == 0
+    first, source, caret = r.stdout.splitlines()[:3]
+    assert first == f"{NEWTAEMS}:57:1: warning: unknown form (spec_newtaems ...) kept as it is"
+    assert source == "   57 | (spec_newtaems"
+    assert caret == "      | ^~~~~~~~~~~~~~"
+
+
+def test_unclosed_form_is_one_clear_error() -> None:
+    r = check(ITEMS)
+    assert r.returncode == 1
+    assert "Traceback" not in r.stdout + r.stderr
+    errors = [line for line in r.stdout.splitlines() if ": error: " in line]
+    assert errors == [
+        f"{ITEMS}:31:1: error: expected ')' to close (spec_method opened at 31:1)"
+        " before the next form (spec_method at 41:1)"
+    ]
+
+
+def test_json_format() -> None:
+    r = check("--format", "json", ITEMS, NEWTAEMS, ENABLES)
+    assert r.returncode == 1
+    objects = json.loads(r.stdout)
+    assert all(set(o) == KEYS for o in objects)
+    assert [(Path(o["file"]).name, o["line"], o["col"], o["severity"], o["code"]) for o in objects] == [
+        ("Items", 31, 1, "error", "E101"),
+        ("newtaemsTest.ctaems", 57, 1, "warning", "W201"),
+    ]
+    assert objects[0]["end_col"] == 13  # the span covers "(spec_method"
+
+
+def test_strict_and_lenient() -> None:
+    strict = check("--format", "json", GENERATOR)
+    assert strict.returncode == 1
+    codes = {o["code"] for o in json.loads(strict.stdout)}
+    assert codes == {"E205", "E115"}
+    lenient = check("--lenient", "--format", "json", GENERATOR)
+    assert lenient.returncode == 0
+    assert {o["severity"] for o in json.loads(lenient.stdout)} == {"warning"}
+
+
+def test_usage_errors_exit_2() -> None:
+    assert check().returncode == 2
+    assert check("--format", "xml", ENABLES).returncode == 2
+
+
+def test_missing_file_is_an_error_line(tmp_path: Path) -> None:
+    missing = tmp_path / "nope.taems"
+    r = check(missing, ENABLES)
+    assert r.returncode == 1
+    assert r.stdout.splitlines() == [f"{missing}: error: cannot read the file: No such file or directory"]
+
+
+def test_python_dash_m_and_the_main_entry_agree(tmp_path: Path) -> None:
+    from taems.cli import main
+
+    bad = tmp_path / "bad.taems"
+    bad.write_text("(spec_task (label T) (qaf q_mn))\n")
+    assert main(["check", str(bad)]) == 1
+    r = check(bad)
+    assert r.returncode == 1
+    assert "did you mean 'q_min'?" in r.stdout
+
+
+def test_standard_input() -> None:
+    r = subprocess.run(
+        [sys.executable, "-m", "taems", "check", "-"],
+        input="(spec_task (label T) (qaf q_mn))",
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=120,
+    )
+    assert r.returncode == 1
+    assert r.stdout.startswith("<stdin>:1:27: error: unknown QAF 'q_mn'")

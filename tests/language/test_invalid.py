@@ -1,0 +1,81 @@
+"""Golden diagnostics: every file in tests/data/invalid/ beside its ``.expected`` text.
+
+The expected text is exactly what ``taems check`` prints for the file (without the
+summary line), reading only: validation is not run, so these goldens pin the
+reader's own messages. Regenerate after a deliberate change of wording with
+``python -m tests.language.test_invalid`` and review the diff.
+"""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+import pytest
+
+import taems
+from taems.cli.check import check_file
+from taems.diagnostics import render_all
+from taems.errors import TaemsError, TaemsSyntaxError
+from tests.conftest import ROOT
+
+INVALID = ROOT / "tests" / "data" / "invalid"
+CASES = sorted(INVALID.glob("*.taems"))
+# Files whose only diagnostics are warnings: they load.
+LOADS_WITH_WARNINGS = {"misspelled_form"}
+# Structural errors stop the reader at once: exactly one diagnostic.
+STRUCTURAL = {
+    "unclosed_form",
+    "form_inside_form",
+    "unmatched_paren",
+    "nul_byte",
+    "unterminated_string",
+    "not_a_form",
+    "too_deep",
+    "not_utf8",
+    "capitalised_form",
+}
+
+
+def rendered(path: Path) -> str:
+    text, diagnostics = check_file(str(path), validate=False, name=path.name)
+    return render_all(diagnostics, text, filename=path.name)
+
+
+def test_suite_is_complete() -> None:
+    assert len(CASES) >= 15
+    missing = [p.name for p in CASES if not p.with_suffix(".expected").is_file()]
+    assert not missing
+
+
+@pytest.mark.parametrize("path", CASES, ids=lambda p: p.stem)
+def test_golden_diagnostics(path: Path) -> None:
+    assert rendered(path) == path.with_suffix(".expected").read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize("path", CASES, ids=lambda p: p.stem)
+def test_load_raises_taems_error_with_a_position(path: Path) -> None:
+    if path.stem in LOADS_WITH_WARNINGS:
+        with pytest.warns(taems.diagnostics.TaemsWarning):
+            structure = taems.load(path)
+        assert structure.unknown_forms[0].kind == "spec_metod"
+        return
+    with pytest.raises(TaemsError) as info, warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        taems.load(path)
+    err = info.value
+    assert err.span is not None and err.span.line >= 1 and err.span.col >= 1
+    assert str(err).startswith(f"{path}:{err.span.line}:{err.span.col}: ")
+    errors = [d for d in err.diagnostics if d.severity == "error"]
+    if path.stem in STRUCTURAL:
+        assert isinstance(err, TaemsSyntaxError) and len(errors) == 1
+
+
+def _regenerate() -> None:  # pragma: no cover - a maintenance tool
+    for path in CASES:
+        path.with_suffix(".expected").write_text(rendered(path), encoding="utf-8")
+        print("wrote", path.with_suffix(".expected").name)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    _regenerate()
