@@ -239,7 +239,10 @@ def _start_session(sock: socket.socket, reply: m.KAConnectOK, static_map: Static
         raise ProtocolError(f"KAConnectOK grants entity {agent_id}, which is no human among the entities it sent")
     kind = ENTITY_KINDS[Entity(entity.urn)]
     seed = options.seed if options.seed is not None else cfg_int(static_map.config, "random.seed", 1)
-    agent = factory(agent_id, kind, static_map, agent_seed(seed, agent_id))
+    try:
+        agent = factory(agent_id, kind, static_map, agent_seed(seed, agent_id))
+    except Exception as error:  # the agent set is bad input: say which agent, no traceback
+        raise KernelError(f"the agent set cannot build {kind} {agent_id}: {type(error).__name__}: {error}") from None
     perceiver = Perceiver(agent_id, humans, static_map.config)
     write_frame(sock, m.encode(m.AKAcknowledge(reply.request_id, agent_id)))
     think_ms = cfg_int(static_map.config, "kernel.agents.think-time", DEFAULT_THINK_TIME_MS)
@@ -273,8 +276,9 @@ def _act(session: AgentSession, sense: m.KASense, received: float) -> None:
     for command in commands:
         try:
             frames += encode_frame(m.encode(to_kernel_command(command, agent_id=session.agent_id, time=sense.time)))
-        except TypeError as error:
-            log.warning("agent %d (%s) at t=%d: %s", session.agent_id, session.kind, sense.time, error)
+        except (TypeError, ValueError, OverflowError) as error:  # not a command, or not int32 on the wire
+            log.warning("agent %d (%s) at t=%d: %s dropped: %s", session.agent_id, session.kind, sense.time,
+                        type(command).__name__, error)
     session.perceiver.sent(commands)
     if log.isEnabledFor(logging.DEBUG):
         names = Counter(type(c).__name__ for c in commands)

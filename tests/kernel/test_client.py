@@ -21,7 +21,7 @@ from rcrs_adapter.kernel.framing import encode_frame
 from rcrs_adapter.kernel.errors import ConnectRefused, FrameError, KernelClosed, KernelTimeout, ProtocolError
 from rcrs_adapter.kernel.translate import from_kernel_command
 from rcrs_adapter.sim.agents import resolve_agents
-from rcrs_adapter.sim.api import BlockadeView, HumanView, Observation, Rest, StaticMap
+from rcrs_adapter.sim.api import BlockadeView, Clear, HumanView, Move, Observation, Rest, StaticMap
 from rcrs_adapter.sim.env import RescueEnv
 from tests.conftest import RCRS_MAPS
 from tests.kernel import wire as w
@@ -347,3 +347,39 @@ def test_through_the_protocol_the_default_team_plays_as_in_the_simulator():
                 assert abs(a.x - b.x) <= 10 and abs(a.y - b.y) <= 10, (key, a, b)
                 a, b = dataclasses.replace(a, x=0, y=0), dataclasses.replace(b, x=0, y=0)
             assert a == b, key
+
+
+class _Odd:
+    def act(self, observation):
+        return [Move((1,), float("nan"), 0.0), "jump", Clear(2**40), Rest()]
+
+
+def odd_factory(agent_id, kind, static_map, seed):
+    return _Odd()
+
+
+def unbuildable_factory(agent_id, kind, static_map, seed):
+    raise KeyError("no such template")
+
+
+def test_commands_that_cannot_go_on_the_wire_are_dropped_and_logged(caplog):
+    caplog.set_level(logging.WARNING, logger="rcrs_adapter.kernel")
+    world = sim_world(cycles=2)
+    with MiniKernel(world, cycles=2, start_after_errors=1) as kernel:
+        summary = run_client(odd_factory, ClientOptions(port=kernel.port, types=("police",), timeout=20))
+        kernel.join()
+    assert summary.shut_down
+    assert [type(c) for *_, c in kernel.received] == [m.AKRest, m.AKRest]  # only Rest could be sent
+    messages = [r.getMessage() for r in caplog.records]
+    assert sum("Move dropped" in t for t in messages) == 2 and sum("Clear dropped" in t for t in messages) == 2
+    assert sum("str dropped: not a command of the agent API" in t for t in messages) == 2
+
+
+def test_an_agent_set_that_cannot_build_its_agent(capsys):
+    world = sim_world(cycles=2)
+    with MiniKernel(world, cycles=2, start_after_errors=1) as kernel:
+        code = main(["connect", "--port", str(kernel.port), "--agents", "tests.kernel.test_client:unbuildable_factory",
+                     "--types", "police", "--timeout", "5"])
+    _, err = capsys.readouterr()
+    assert code == 1
+    assert err == "rcrs connect: error: the agent set cannot build police 978: KeyError: 'no such template'\n"
