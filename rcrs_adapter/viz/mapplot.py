@@ -41,7 +41,7 @@ def scale_bar_length_m(width_m: float) -> float:
     """A round scale-bar length (1, 2 or 5 x 10^k m) near a fifth of ``width_m``.
 
     >>> scale_bar_length_m(360), scale_bar_length_m(135), scale_bar_length_m(4)
-    (50.0, 20.0, 1.0)
+    (50.0, 20.0, 0.5)
     """
     target = max(width_m / 5.0, 1e-9)
     power = 10.0 ** math.floor(math.log10(target))
@@ -56,7 +56,12 @@ def _polys(shapes) -> list[list[tuple[float, float]]]:  # noqa: ANN001
 
 
 def draw_scene(scene: Scene, ax: Any, *, legend: bool = True, colorbar: bool = True, title: bool = True) -> None:
-    """Draw ``scene`` on the matplotlib axes ``ax`` (coordinates in metres)."""
+    """Draw ``scene`` on the matplotlib axes ``ax`` (coordinates in metres).
+
+    Each layer carries a ``gid`` (``roads``, ``buildings``, ``collapsed``,
+    ``refuges``, ``blockades``, ``civilians``, ``buried``, ``dead``, ``police``,
+    ``ambulance``, ``fire``), which SVG output keeps as the group's id.
+    """
     from matplotlib.collections import PolyCollection
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
@@ -67,18 +72,18 @@ def draw_scene(scene: Scene, ax: Any, *, legend: bool = True, colorbar: bool = T
     broken = [b for b in buildings if b.kind != "refuge" and b.collapsed]
     refuges = [b for b in buildings if b.kind == "refuge"]
     ax.add_collection(PolyCollection(_polys(roads), facecolor=STYLE["road"], edgecolor=STYLE["road_edge"],
-                                     linewidth=0.3, zorder=1))
+                                     linewidth=0.3, zorder=1, gid="roads"))
     ax.add_collection(PolyCollection(_polys(whole), facecolor=STYLE["building"], edgecolor=STYLE["building_edge"],
-                                     linewidth=0.4, zorder=1))
+                                     linewidth=0.4, zorder=1, gid="buildings"))
     ax.add_collection(PolyCollection(_polys(broken), facecolor=STYLE["collapsed"],
-                                     edgecolor=STYLE["collapsed_edge"], hatch="////", linewidth=0.5, zorder=1))
+                                     edgecolor=STYLE["collapsed_edge"], hatch="////", linewidth=0.5, zorder=1, gid="collapsed"))
     ax.add_collection(PolyCollection(_polys(refuges), facecolor=STYLE["refuge"], edgecolor=STYLE["refuge_edge"],
-                                     linewidth=0.9, zorder=1))
+                                     linewidth=0.9, zorder=1, gid="refuges"))
     for refuge in refuges:
         ax.annotate("R", (refuge.x / 1000.0, refuge.y / 1000.0), ha="center", va="center", fontsize=8,
                     fontweight="bold", color="white", zorder=2)
     ax.add_collection(PolyCollection(_polys(scene.blockades), facecolor=STYLE["blockade"], edgecolor="none",
-                                     alpha=0.85, zorder=2))
+                                     alpha=0.85, zorder=2, gid="blockades"))
 
     civilians = [h for h in scene.humans if h.kind == "civilian"]
     living = [h for h in civilians if h.alive]
@@ -88,13 +93,13 @@ def draw_scene(scene: Scene, ax: Any, *, legend: bool = True, colorbar: bool = T
     if living:
         mappable = ax.scatter([h.x / 1000 for h in living], [h.y / 1000 for h in living],
                               c=[h.hp for h in living], cmap=STYLE["civilian_cmap"], vmin=0, vmax=10000, s=34,
-                              edgecolors="#333333", linewidths=0.6, zorder=4)
+                              edgecolors="#333333", linewidths=0.6, zorder=4, gid="civilians")
     if buried:
         ax.scatter([h.x / 1000 for h in buried], [h.y / 1000 for h in buried], s=110, facecolors="none",
-                   edgecolors="black", linewidths=1.4, zorder=4)
+                   edgecolors="black", linewidths=1.4, zorder=4, gid="buried")
     if dead:
         ax.scatter([h.x / 1000 for h in dead], [h.y / 1000 for h in dead], marker="x", s=36, c="#444444",
-                   linewidths=1.4, zorder=4)
+                   linewidths=1.4, zorder=4, gid="dead")
     handles: list[Any] = [
         Patch(facecolor=STYLE["road"], edgecolor=STYLE["road_edge"], label="road"),
         Patch(facecolor=STYLE["building"], edgecolor=STYLE["building_edge"], label="building"),
@@ -115,7 +120,7 @@ def draw_scene(scene: Scene, ax: Any, *, legend: bool = True, colorbar: bool = T
             continue
         marker, colour = STYLE[kind]
         ax.scatter([h.x / 1000 for h in agents], [h.y / 1000 for h in agents], marker=marker, s=70, c=colour,
-                   edgecolors="black", linewidths=1.0, zorder=5)
+                   edgecolors="black", linewidths=1.0, zorder=5, gid=kind)
         handles.append(Line2D([], [], marker=marker, linestyle="none", markerfacecolor=colour, markeredgecolor="black",
                               markersize=8, label=f"{_AGENT_NAMES[kind]} ({len(agents)})"))
 

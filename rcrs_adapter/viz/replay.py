@@ -1,6 +1,7 @@
 """``rcrs replay``: one self-contained HTML file that plays a run log.
 
-The file holds the viewer's script and style inline and the run as JSON (the
+The file holds the viewer's script and style inline (``replay.js`` and
+``replay.html``, package data) and the run as JSON (the
 map once; per cycle only the humans that changed and the blockade diff), so it
 opens from disk with no network and no server. The viewer draws on canvases: the
 static map (roads, buildings, refuges) is rendered once per zoom into an
@@ -142,10 +143,14 @@ def replay_html(data: dict[str, Any]) -> str:
     payload = payload.replace("</", "<\\/")
     title = str(data.get("meta", {}).get("scenario", "run")).replace("&", "&amp;").replace("<", "&lt;")
     page = _asset("replay.html")
-    return (page.replace("__TITLE__", title)
-                .replace("/*__CSS__*/", _asset("replay.css"))
-                .replace("/*__JS__*/", _asset("replay.js"))
-                .replace("__DATA__", payload))
+    # each placeholder once, left to right, so no inserted text is searched again
+    out = []
+    for marker, value in (("__TITLE__", title), ("__DATA__", payload), ("/*__JS__*/", _asset("replay.js"))):
+        before, found, page = page.partition(marker)
+        if not found:
+            raise RuntimeError(f"replay.html lacks {marker}")
+        out += [before, value]
+    return "".join([*out, page])
 
 
 def write_replay(scenario: Any, log: RunRecord, out: str | PathLike[str]) -> Path:
