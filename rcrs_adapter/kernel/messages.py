@@ -108,7 +108,7 @@ PROPERTY_FIELDS: dict[int, str] = {
 }
 
 
-def _set_property_value(proto: rcrs_pb2.PropertyProto, value: PropertyValue) -> None:
+def _set_property_value(proto: rcrs_pb2.PropertyProto, value: Any) -> None:
     urn = proto.urn
     kind = PROPERTY_FIELDS.get(urn)
     if kind is None:
@@ -472,7 +472,7 @@ class AKSpeak:
 AgentCommand = Union[AKRest, AKMove, AKLoad, AKUnload, AKRescue, AKClear, AKClearArea, AKSubscribe, AKSpeak]
 Message = Union[AKConnect, KAConnectOK, KAConnectError, AKAcknowledge, KASense, Shutdown, AgentCommand]
 
-_CLASSES: dict[int, type] = {
+_CLASSES: dict[int, Any] = {
     int(cls.URN): cls
     for cls in (AKConnect, KAConnectOK, KAConnectError, AKAcknowledge, KASense, Shutdown, AKRest, AKMove,
                 AKLoad, AKUnload, AKRescue, AKClear, AKClearArea, AKSubscribe, AKSpeak)

@@ -100,10 +100,11 @@ def _centroid(edges: tuple[StaticEdge, ...]) -> tuple[float, float]:
 
 def _static_area(entity: m.EntityData) -> StaticArea:
     props = entity.properties
+    sent_edges: Any = props.get(P.EDGES) or ()
     edges = tuple(
         StaticEdge((float(e.start_x), float(e.start_y)), (float(e.end_x), float(e.end_y)),
                    e.neighbour if e.neighbour else None)
-        for e in (props.get(P.EDGES) or ())
+        for e in sent_edges
     )
     neighbours = tuple(dict.fromkeys(e.neighbour for e in edges if e.neighbour is not None))
     if props.get(P.X) is not None and props.get(P.Y) is not None:
