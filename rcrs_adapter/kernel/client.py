@@ -72,8 +72,9 @@ class ClientOptions:
     ``timeout`` is the longest the client waits for the kernel at any point
     (connecting, the handshake, between frames); ``seed`` feeds the agent
     factories (None: the config's ``random.seed``, else 1); ``extra_config`` is
-    added to the config the kernel sends (it wins), for keys such as ``modeled.*``
-    that a kernel does not know; ``max_agents`` caps the entities taken.
+    added to the config the agents see (it wins over the kernel's), for keys such
+    as ``modeled.*`` that a kernel does not know; the client itself keeps to the
+    kernel's think time and comms rules. ``max_agents`` caps the entities taken.
     """
 
     host: str = "127.0.0.1"
@@ -243,12 +244,13 @@ def _start_session(sock: socket.socket, reply: m.KAConnectOK, static_map: Static
         agent = factory(agent_id, kind, static_map, agent_seed(seed, agent_id))
     except Exception as error:  # the agent set is bad input: say which agent, no traceback
         raise KernelError(f"the agent set cannot build {kind} {agent_id}: {type(error).__name__}: {error}") from None
-    perceiver = Perceiver(agent_id, humans, static_map.config)
+    kernel_config = reply.config  # the kernel's own rules (think time, comms): not overridden by --set
+    perceiver = Perceiver(agent_id, humans, kernel_config)
     write_frame(sock, m.encode(m.AKAcknowledge(reply.request_id, agent_id)))
-    think_ms = cfg_int(static_map.config, "kernel.agents.think-time", DEFAULT_THINK_TIME_MS)
+    think_ms = cfg_int(kernel_config, "kernel.agents.think-time", DEFAULT_THINK_TIME_MS)
     log.info("connected %s %d (think time %d ms)", kind, agent_id, think_ms)
     sock.settimeout(options.timeout)
-    timesteps = cfg_int(static_map.config, "kernel.timesteps", 0)
+    timesteps = cfg_int(kernel_config, "kernel.timesteps", 0)
     return AgentSession(sock, agent_id, kind, agent, perceiver, think_ms / 1000.0,
                         FrameReader(options.max_frame_bytes), timesteps=timesteps if timesteps > 0 else float("inf"))
 
