@@ -76,7 +76,7 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("--seed", type=int, metavar="N",
                         help="seed of the agents' generators (default: the config's random.seed, else 1)")
     parser.add_argument("--set", dest="extra", type=_key_value, action="append", default=[], metavar="KEY=VALUE",
-                        help="add a config key for the agents (repeatable), e.g. modeled.alternatives=5")
+                        help="add a config key for the agents (repeatable), e.g. modeled.pf.alternatives=5")
     parser.add_argument("--max-agents", type=int, metavar="N", help="take at most N entities")
     parser.add_argument("--verbose", "-v", action="store_true", help="log every connection and cycle")
     parser.set_defaults(func=run)

@@ -399,11 +399,11 @@ def test_set_adds_config_for_the_agents_not_for_the_client(capsys):
     with MiniKernel(world, cycles=2, start_after_errors=1, think_time_s=2.0) as kernel:
         code = main(["connect", "--port", str(kernel.port), "--types", "police", "--timeout", "20",
                      "--agents", "tests.kernel.test_client:config_probe_factory",
-                     "--set", "modeled.alternatives=7", "--set", "kernel.agents.think-time=5"])
+                     "--set", "modeled.pf.alternatives=7", "--set", "kernel.agents.think-time=5"])
         kernel.join()
     out, err = capsys.readouterr()
     assert code == 0, err
     (config,) = SEEN_CONFIGS
-    assert config["modeled.alternatives"] == "7" and config["kernel.agents.think-time"] == "5"
+    assert config["modeled.pf.alternatives"] == "7" and config["kernel.agents.think-time"] == "5"
     assert config["clear.repair.rate"] == world.config()["clear.repair.rate"]
     assert "0 over the think time" in out  # the client keeps to the kernel's 2000 ms, not the 5 ms of --set
