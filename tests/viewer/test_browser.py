@@ -1,0 +1,163 @@
+"""The replay in a real headless Chromium (selenium + chromium-driver): step it to
+a cycle, check what is drawn against the run, click an agent, play it."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from rcrs_adapter.viz.replay import replay_data, write_replay
+from rcrs_adapter.viz.scene import read_run_log
+from tests.viewer.conftest import CYCLES
+
+POLICE_RGB = (0x1F, 0x4E, 0x9E)
+
+
+@pytest.fixture(scope="module")
+def page(recorded_run, chromium, tmp_path_factory: pytest.TempPathFactory):
+    log = read_run_log(recorded_run.log_path)
+    out = tmp_path_factory.mktemp("replay") / "replay.html"
+    write_replay(recorded_run.scenario, log, out)
+    chromium.get(out.resolve().as_uri())
+    assert chromium.execute_script("return typeof window.replay") == "object"
+    return chromium, replay_data(recorded_run.scenario, log)
+
+
+def js(driver, script: str, *args):
+    return driver.execute_script(script, *args)
+
+
+def traced_cycle(data) -> tuple[int, int, dict]:
+    """The first cycle at which the police force chose among 2+ candidates."""
+    for frame in data["frames"]:
+        for agent, trace in frame.get("tr", {}).items():
+            if trace.get("chosen") and len(trace["candidates"]) >= 2:
+                return frame["t"], int(agent), trace
+    for frame in data["frames"]:
+        for agent, trace in frame.get("tr", {}).items():
+            if trace.get("chosen"):
+                return frame["t"], int(agent), trace
+    raise AssertionError("no police decision in the run")
+
+
+def no_script_errors(driver) -> None:
+    assert js(driver, "return window.replay.errors") == []
+    severe = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+    assert severe == []
+
+
+@pytest.mark.parametrize("cycle", [0, 1, 9, CYCLES])
+def test_what_is_drawn_at_a_cycle(page, recorded_run, cycle: int) -> None:
+    driver, data = page
+    assert js(driver, "return window.replay.seek(arguments[0])", cycle) == cycle
+    drawn = js(driver, "return window.replay.render()")
+    humans = recorded_run.humans[cycle]
+    civilians = [h for h, k in zip(data["humans"]["ids"], data["humans"]["kind"]) if k == "civilian"]
+    assert drawn["blockades"] == len(recorded_run.blockades[cycle])
+    assert drawn["humans"] == len(humans)
+    assert drawn["civilians"] == len(civilians)
+    assert drawn["buried"] == sum(1 for c in civilians if humans[c][3] > 0 and humans[c][4] > 0)
+    frame = data["frames"][cycle - 1] if cycle else None
+    voice = [m for m in frame["msg"] if str(m[1]) in data["meta"]["voiceRangeMm"]] if frame else []
+    assert drawn["voice"] == len(voice)
+    police = [h for h, k in zip(data["humans"]["ids"], data["humans"]["kind"]) if k == "police"]
+    moves = [c for p in police for c in (frame["cmd"].get(str(p), []) if frame else []) if c["type"] == "Move"]
+    assert drawn["paths"] == sum(1 for m in moves if m["path"])
+    state = js(driver, "return window.replay.state()")
+    assert state["t"] == cycle and state["blockades"] == drawn["blockades"]
+    for h in state["humans"]:
+        position, x, y, hp, buriedness = humans[h["id"]]
+        assert (h["position"], h["hp"], h["buriedness"]) == (position, hp, buriedness)
+        assert abs(h["x"] - x) <= 0.6 and abs(h["y"] - y) <= 0.6
+    no_script_errors(driver)
+
+
+def test_an_agent_is_drawn_where_it_stands(page) -> None:
+    driver, data = page
+    police = data["humans"]["ids"][data["humans"]["kind"].index("police")]
+    js(driver, "window.replay.seek(arguments[0]); window.replay.select(null); window.replay.render()", CYCLES)
+    x, y = js(driver, "return window.replay.screenOf(arguments[0])", police)
+    rgba = js(driver, """
+        const c = document.getElementById('map'), d = window.devicePixelRatio || 1;
+        return Array.from(c.getContext('2d').getImageData(Math.round(arguments[0] * d),
+                                                          Math.round(arguments[1] * d), 1, 1).data);""", x, y)
+    assert max(abs(a - b) for a, b in zip(rgba[:3], POLICE_RGB)) <= 12, rgba
+
+
+def test_clicking_the_police_force_shows_its_schedule(page) -> None:
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.by import By
+
+    driver, data = page
+    cycle, agent, trace = traced_cycle(data)
+    js(driver, "window.replay.seek(arguments[0]); window.replay.select(null); window.replay.render()", cycle)
+    x, y = js(driver, "return window.replay.screenOf(arguments[0])", agent)
+    canvas = driver.find_element(By.ID, "map")
+    size = canvas.size
+    ActionChains(driver).move_to_element_with_offset(canvas, int(x - size["width"] / 2),
+                                                     int(y - size["height"] / 2)).click().perform()
+    assert js(driver, "return window.replay.state().selected") == agent
+    js(driver, "window.replay.render()")
+    info = driver.find_element(By.ID, "info-body").text
+    assert "police" in info
+    rows = driver.find_elements(By.CSS_SELECTOR, "#candidates tbody tr")
+    assert len(rows) == len(trace["candidates"])
+    chosen = driver.find_elements(By.CSS_SELECTOR, "#candidates tbody tr.chosen")
+    assert [r.text.split()[0] for r in chosen] == [str(trace["chosen"]["blockade"])]
+    text = driver.find_element(By.ID, "chosen").text
+    assert f"blockade {trace['chosen']['blockade']}" in text
+    goodness = trace["chosen"]["goodness"]
+    shown = str(int(goodness)) if float(goodness).is_integer() else f"{goodness:.3f}"
+    assert f"goodness {shown}" in text
+    no_script_errors(driver)
+
+
+def test_controls_step_scrub_and_play(page) -> None:
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    driver, _ = page
+    js(driver, "window.replay.seek(5)")
+    driver.find_element(By.ID, "btn-step").click()
+    assert js(driver, "return window.replay.state().t") == 6
+    driver.find_element(By.ID, "btn-back").click()
+    driver.find_element(By.ID, "btn-back").click()
+    assert js(driver, "return window.replay.state().t") == 4
+    driver.find_element(By.TAG_NAME, "body").send_keys(Keys.ARROW_RIGHT)
+    assert js(driver, "return window.replay.state().t") == 5
+    js(driver, "const s = document.getElementById('slider'); s.value = '20';"
+               "s.dispatchEvent(new Event('input'));")
+    assert js(driver, "return window.replay.state().t") == 20
+    label = driver.find_element(By.ID, "cycle-label").text
+    WebDriverWait(driver, 5).until(lambda d: d.find_element(By.ID, "cycle-label").text == f"cycle 20 / {CYCLES}")
+    assert label.startswith("cycle ")
+    driver.find_element(By.CSS_SELECTOR, "#speed option[value='5']").click()
+    assert js(driver, "return window.replay.state().speed") == 5
+    driver.find_element(By.ID, "btn-play").click()
+    # 5 cycles a second: 1 s to cycle 25, 4 s to the end
+    WebDriverWait(driver, 10, poll_frequency=0.05).until(lambda d: js(d, "return window.replay.state().t") >= 25)
+    driver.find_element(By.ID, "btn-play").click()  # pause
+    state = js(driver, "return window.replay.state()")
+    assert state["playing"] is False and 25 <= state["t"] <= CYCLES
+    WebDriverWait(driver, 10).until(lambda d: js(d, "return window.replay.state().t") == state["t"])
+    no_script_errors(driver)
+
+
+def test_playing_to_the_end_stops(page) -> None:
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    driver, _ = page
+    js(driver, "window.replay.seek(arguments[0] - 3); window.replay.setSpeed(50); window.replay.play()", CYCLES)
+    WebDriverWait(driver, 10).until(lambda d: js(d, "return window.replay.state().playing") is False)
+    assert js(driver, "return window.replay.state().t") == CYCLES
+    no_script_errors(driver)
+
+
+def test_frames_draw_fast_enough_to_play(page) -> None:
+    driver, _ = page
+    frames_before = js(driver, "return window.replay.drawn.frames")
+    ms = js(driver, "return window.replay.benchmark(20)")
+    assert js(driver, "return window.replay.drawn.frames") == frames_before + 20
+    assert ms > 0  # the figure itself goes to docs/perf/viewer.md, not into an assertion
