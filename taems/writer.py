@@ -195,7 +195,8 @@ def distribution(d: Distribution) -> str:
 
 # -- a tiny layout tree ----------------------------------------------------------------
 # ``key`` is the field's name (an outcome's or attribute's name), by which ``fmt``
-# finds where the field was in the source; ``span`` is where it was, when known.
+# finds where the field was in the source; the lists of an unknown form have no
+# names and are found by position instead (``listed``). ``span`` is where it was.
 @dataclass
 class _Line:
     """A field written on one line."""
@@ -203,6 +204,7 @@ class _Line:
     text: str
     key: str | None = None
     span: Span | None = None
+    listed: bool = False
     #: ``fmt`` only: comment lines ("" for a kept blank line) to write before this
     #: field, and those that ended its source line, to write after it.
     leading: list[str] = field(default_factory=list)
@@ -217,6 +219,7 @@ class _Block:
     key: str | None = None
     children: list["_Line | _Block"] = field(default_factory=list)
     span: Span | None = None
+    listed: bool = False
     leading: list[str] = field(default_factory=list)
     trailing: list[str] = field(default_factory=list)
     #: ``fmt`` only: comments after the block's last part, written before its ``)``.
@@ -402,14 +405,16 @@ def _sexpr(v: Value) -> "_Line | _Block":
     """A nested list: one line when it fits, else its leading atoms as the head and
     each later element on a line of its own (how ``spec_newtaems`` reads best)."""
     flat = value(v)
-    key = v[0] if isinstance(v, tuple) and v and isinstance(v[0], str) else None
+    listed = isinstance(v, tuple)
     if not isinstance(v, tuple) or len(flat) <= LINE_WIDTH or not v:
-        return _Line(flat, key)
+        return _Line(flat, listed=listed)
+    # The head is the leading atoms only, never a list: ``fmt`` pairs the children
+    # with the source's nested lists by position.
     n_head = 0
     while n_head < len(v) and not isinstance(v[n_head], tuple):
         n_head += 1
-    n_head = max(n_head, 1)
-    return _Block(" ".join(value(x) for x in v[:n_head]), key, [_sexpr(x) for x in v[n_head:]])
+    head_text = " ".join(value(x) for x in v[:n_head])
+    return _Block(head_text, children=[_sexpr(x) for x in v[n_head:]], listed=True)
 
 
 def _unknown(u: UnknownForm) -> _Block:
@@ -562,16 +567,22 @@ class _Outline:
 
 
 def _anchor(block: _Block, source: _Source) -> None:
-    """Give each part of ``block`` the span of the list it came from in ``source``."""
+    """Give each part of ``block`` the span of the list it came from in ``source``:
+    a field by its name, a list of an unknown form by its position."""
     unused = list(source.children)
+    in_order = iter(source.children)
     for child in block.children:
-        if child.key is None:
+        if child.listed:
+            match = next(in_order, None)
+        elif child.key is not None:
+            names = _SOURCE_NAMES.get(child.key, (child.key,))
+            match = next((s for s in unused if s.head in names), None)
+            if match is not None:
+                unused.remove(match)
+        else:
             continue
-        names = _SOURCE_NAMES.get(child.key, (child.key,))
-        match = next((s for s in unused if s.head in names), None)
         if match is None:
             continue
-        unused.remove(match)
         if child.span is None:
             child.span = match.span
         if isinstance(child, _Block):
@@ -635,14 +646,9 @@ def _attach(
         text = raw.rstrip()
         source = lines[line - 1].rstrip("\r") if 0 < line <= len(lines) else ""
         col = len(source) - len(raw.rstrip("\r")) + 1  # a comment runs to the end of its line
-        ended = [n for n in ends.get(line, ()) if n.span.end_col <= col]  # type: ignore[union-attr]
-        if source[: col - 1].strip() and ended:
-            max(ended, key=lambda n: n.span.end_col).trailing.append(text)  # type: ignore[union-attr]
-            continue
-        blank = line < len(lines) and not lines[line].strip()
-        entry = [text, ""] if blank else [text]
         at = (line, col)
-        # The top level by bisection (a big file has thousands of forms), then down.
+        # The innermost block around the comment and the part after it: the top level
+        # by bisection (a big file has thousands of forms), then down.
         i = bisect_left(starts, at)
         inner: _Block | None = forms[i - 1] if i and _inside(at, forms[i - 1].span) else None
         first: _Line | _Block | None = forms[i] if i < len(forms) else None
@@ -654,6 +660,18 @@ def _attach(
             if around is None:
                 break
             inner = around
+        # After code on its line: it goes with what ended last before it there, if
+        # that is inside the same block (not before the '(' of the block it is in).
+        ended = [
+            n
+            for n in ends.get(line, ())
+            if n.span.end_col <= col and (inner is None or _start(n.span) > _start(inner.span))  # type: ignore[union-attr]
+        ]
+        if source[: col - 1].strip() and ended:
+            max(ended, key=lambda n: n.span.end_col).trailing.append(text)  # type: ignore[union-attr]
+            continue
+        blank = line < len(lines) and not lines[line].strip()
+        entry = [text, ""] if blank else [text]
         if inner is None and version_line is not None and line < version_line and (
             first is None or first.span.line > version_line  # type: ignore[union-attr]
         ):

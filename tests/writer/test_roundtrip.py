@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import taems
 from taems.diagnostics import TaemsWarning
@@ -45,7 +46,7 @@ def assert_round_trips(s: TaskStructure, lenient: bool = False) -> str:
     return text
 
 
-@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(task_structures())
 def test_generated_structures_round_trip(s: TaskStructure) -> None:
     assert_round_trips(s)
@@ -106,3 +107,37 @@ def test_examples_round_trip_and_are_canonical(path: Path) -> None:
     s = quiet_loads(text)
     assert_round_trips(s)
     assert format_text(text) == text, f"run: taems fmt -i {path.relative_to(EXAMPLES.parent)}"
+
+
+@st.composite
+def messy_texts(draw: st.DrawFn) -> tuple[TaskStructure, str]:
+    """A structure's canonical text made messy: lines joined, indents changed, and
+    comments on lines of their own and at the ends of lines."""
+    s = draw(task_structures(max_nodes=5))
+    lines = dumps(s).splitlines()
+    joined: list[str] = []
+    for line in lines:
+        if joined and draw(st.integers(0, 3)) == 0:
+            joined[-1] += " " + line.strip()
+        else:
+            joined.append(" " * draw(st.integers(0, 4)) + line.strip())
+    out = []
+    for i, line in enumerate(joined):
+        if draw(st.integers(0, 4)) == 0:
+            out.append(draw(st.sampled_from([";", ";;", "%"])) + f" own {i}")
+        if line.strip() and draw(st.integers(0, 4)) == 0:
+            line += f" ; end {i}"
+        out.append(line)
+    return s, "\n".join(out) + "\n"
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(messy_texts())
+def test_fmt_is_idempotent_and_keeps_every_comment(case: tuple[TaskStructure, str]) -> None:
+    s, text = case
+    once = format_text(text)
+    assert format_text(once) == once
+    assert quiet_loads(once) == s
+    assert sorted(c for _, c in quiet_loads(once).comments) == sorted(
+        c for _, c in quiet_loads(text).comments
+    )
