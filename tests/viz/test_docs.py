@@ -1,0 +1,41 @@
+"""The code of docs/testing-schedulers.md runs, and prints what the page says it prints."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import os
+import re
+from pathlib import Path
+
+from tests.conftest import ROOT
+
+PAGE = ROOT / "docs" / "testing-schedulers.md"
+
+
+def _blocks(text: str, lang: str) -> list[str]:
+    return re.findall(rf"^```{lang}\n(.*?)^```", text, re.S | re.M)
+
+
+def test_testing_schedulers_page_runs(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.chdir(ROOT)  # the page loads examples/ by relative path
+    text = PAGE.read_text(encoding="utf-8")
+    code = _blocks(text, "python")
+    assert len(code) >= 5
+    out = io.StringIO()
+    namespace: dict[str, object] = {"__name__": "testing_schedulers_page"}
+    with contextlib.redirect_stdout(out):
+        exec(compile("\n".join(code), str(PAGE), "exec"), namespace)
+    (shown,) = _blocks(text, "text")
+    assert out.getvalue() == shown
+    assert os.getcwd() == str(ROOT)
+
+
+def test_viz_page_names_real_functions() -> None:
+    import taems.viz
+
+    text = (ROOT / "docs" / "viz.md").read_text(encoding="utf-8")
+    for name in re.findall(r"`taems\.viz\.(\w+)", text):
+        assert hasattr(taems.viz, name), name
+    for figure in re.findall(r"\]\((figures/[^)]+)\)", text):
+        assert (ROOT / "docs" / figure).exists(), figure
