@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import importlib
 import os
+import shlex
 import stat
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -14,7 +16,7 @@ from taems.cli import main
 from taems.errors import GraphvizNotFound
 from taems.viz import RenderError, available_renderer, render, to_dot
 
-from tests.conftest import CORPUS, EXAMPLES
+from tests.conftest import CORPUS, EXAMPLES, need_program
 from tests.viz.conftest import DOT_DATA, svg_groups
 from tests.viz.test_dot import choice_schedule
 
@@ -80,6 +82,28 @@ def test_a_bad_dot_is_a_render_error(renderer: str) -> None:
 def test_unknown_format_is_refused() -> None:
     with pytest.raises(ValueError, match="svg, png"):
         render("digraph { a }", format="pdf")
+
+
+def _layout_order(exe: str, dot: str, labels: list[str]) -> list[str]:
+    """Labels in reading order of the layout: rank by rank, then along the rank."""
+    plain = subprocess.run([exe, "-Tplain"], input=dot.encode(), capture_output=True, check=True).stdout
+    pos = {}
+    for line in plain.decode().splitlines():
+        if line.startswith("node "):
+            parts = shlex.split(line)
+            pos[parts[1]] = (float(parts[2]), float(parts[3]))
+    if 'rankdir="LR"' in dot:
+        return sorted(labels, key=lambda n: (round(pos[n][0], 1), -pos[n][1]))
+    return sorted(labels, key=lambda n: (-round(pos[n][1], 1), pos[n][0]))
+
+
+@pytest.mark.parametrize("path", _inputs(), ids=lambda p: p.name)
+def test_both_engines_lay_siblings_out_in_the_same_order(path: Path, graphviz_pure: str) -> None:
+    need_program("dot", "comparing Debian's Graphviz with graphviz-pure")
+    s = taems.load(path)
+    dot = to_dot(s, legend=False)
+    labels = [*s.tasks, *s.methods]
+    assert _layout_order("dot", dot, labels) == _layout_order(graphviz_pure, dot, labels)
 
 
 # -- resolution ---------------------------------------------------------------------------------
