@@ -142,3 +142,21 @@ def test_a_road_covered_wall_to_wall_has_no_free_space():
     out = move(world, PF, Move((2, 3)))
     human = world.humans[PF]
     assert out.moved == [PF] and human.position == 2 and human.travel_distance == before and human.x == 40000
+
+
+def test_a_road_with_no_free_space_at_all_holds_the_mover_without_error():
+    # Regression (calib-2, cycle 59): an agent standing between two blockades that
+    # together leave no free space on its road, but inside neither of them (so not
+    # frozen), crashed the walk with "argmin of an empty sequence".
+    world = strip_world(2, humans=[(PF, "police", 1)])
+    place(world, PF, 10000, 3000)
+    add_box(world, 900, 1, 0, 0, 9800, 6000)
+    add_box(world, 901, 1, 10200, 0, 20000, 6000)
+    free = FreeSpace(world)
+    assert free.components(1, MoveParams().agent_radius_mm) == []
+    assert not is_frozen(world, world.humans[PF])
+    out = apply_moves(world, [(PF, Move((1, 2), 30000, 3000))], MoveParams(), free)
+    human = world.humans[PF]
+    assert out.moved == [PF] and not out.rejected
+    assert (human.position, human.x, human.y) == (1, 10000, 3000)
+    assert human.travel_distance == 0
