@@ -8,6 +8,8 @@ import os
 import re
 from pathlib import Path
 
+from hypothesis import HealthCheck, settings
+
 from tests.conftest import ROOT
 
 PAGE = ROOT / "docs" / "testing-schedulers.md"
@@ -24,8 +26,16 @@ def test_testing_schedulers_page_runs(monkeypatch) -> None:  # type: ignore[no-u
     assert len(code) >= 5
     out = io.StringIO()
     namespace: dict[str, object] = {"__name__": "testing_schedulers_page"}
-    with contextlib.redirect_stdout(out):
-        exec(compile("\n".join(code), str(PAGE), "exec"), namespace)
+    # a loaded CI machine must not trip Hypothesis's too-slow health check
+    previous = settings.default
+    settings.register_profile("docs-page", parent=previous, suppress_health_check=[HealthCheck.too_slow])
+    settings.load_profile("docs-page")
+    try:
+        with contextlib.redirect_stdout(out):
+            exec(compile("\n".join(code), str(PAGE), "exec"), namespace)
+    finally:
+        settings.register_profile("docs-page-restore", parent=previous)
+        settings.load_profile("docs-page-restore")
     (shown,) = _blocks(text, "text")
     assert out.getvalue() == shown
     assert os.getcwd() == str(ROOT)

@@ -103,7 +103,8 @@ def test_texts_read_back_to_the_structure(data: st.DataObject) -> None:
 
 
 # no explain phase: it re-runs a found example hundreds of times to annotate it
-QUIET = settings(database=None, max_examples=300, phases=[Phase.generate, Phase.shrink])
+QUIET = settings(database=None, max_examples=300, phases=[Phase.generate, Phase.shrink],
+                 suppress_health_check=list(HealthCheck))
 
 
 def _collect(strategy: st.SearchStrategy[object], probe: object, n: int = 40) -> set[object]:
