@@ -193,9 +193,11 @@ class Perceiver:
             changed.append(change.id)
         deleted: set[EntityId] = set()
         for entity_id in sense.updates.deletes:
-            urn = memory.pop(entity_id, (Entity.BLOCKADE, {}))[0]
+            urn, props = memory.pop(entity_id, (Entity.BLOCKADE, {}))
             if urn == Entity.BLOCKADE:
                 deleted.add(entity_id)
+                # reported now: not again when its road is next seen without it
+                self._known_blockades.get(props.get(P.POSITION), set()).discard(entity_id)
         changes: dict[EntityId, EntityView] = {}
         for entity_id in dict.fromkeys(changed):
             if entity_id == self.agent_id or entity_id not in memory:

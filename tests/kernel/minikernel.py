@@ -25,7 +25,7 @@ from typing import Any
 
 from rcrs_adapter.kernel import messages as m
 from rcrs_adapter.kernel.errors import KernelError
-from rcrs_adapter.kernel.framing import encode_frame, read_frame
+from rcrs_adapter.kernel.framing import FrameReader, encode_frame
 from rcrs_adapter.kernel.rcrs_pb2 import MessageProto
 from rcrs_adapter.kernel.translate import (
     KIND_ENTITIES,
@@ -84,6 +84,7 @@ class _Connection:
     agent_id: int | None = None
     request_id: int | None = None
     acknowledged: bool = False
+    closed: bool = False
 
 
 @dataclass
@@ -151,13 +152,20 @@ class MiniKernel:
             threading.Thread(target=self._read, args=(connection,), daemon=True).start()
 
     def _read(self, connection: _Connection) -> None:
+        """Queue what arrives, one batch per recv: the commands of an agent's turn
+        leave in one write, so they reach the kernel thread together, whatever the
+        machine's load does to thread scheduling. None marks the end of the stream."""
+        reader = FrameReader()
         while True:
             try:
-                proto = read_frame(connection.sock)
+                data = connection.sock.recv(1 << 20)
+                batch = reader.feed(data) if data else None
             except (KernelError, OSError):
-                self._inbox.put((connection, None))
+                batch = None
+            self._inbox.put((connection, batch))
+            if batch is None:
+                connection.closed = True
                 return
-            self._inbox.put((connection, proto))
 
     def _close_all(self) -> None:
         for connection in self._connections:
@@ -186,7 +194,14 @@ class MiniKernel:
                 self._cycle(t)
             for connection in self._agents():
                 self._send(connection, m.Shutdown())
-            time.sleep(0.05)
+            # take what is still on its way until every agent has closed its end
+            deadline = time.monotonic() + 10.0
+            while any(not c.closed for c in self._agents()) and time.monotonic() < deadline:
+                try:
+                    connection, batch = self._inbox.get(timeout=0.1)
+                except queue.Empty:
+                    continue
+                self._handle(connection, batch, self.cycles + 1)
             self._close_all()
         except BaseException as error:  # surfaced by join()
             self.error = error
@@ -206,14 +221,16 @@ class MiniKernel:
             if self._stop.is_set():
                 return
             try:
-                connection, proto = self._inbox.get(timeout=min(remaining, 0.2))
+                connection, batch = self._inbox.get(timeout=min(remaining, 0.2))
             except queue.Empty:
                 continue
-            self._handle(connection, proto, t=0)
+            self._handle(connection, batch, t=0)
 
-    def _handle(self, connection: _Connection, proto: Any, t: int) -> None:
-        if proto is None:
-            return
+    def _handle(self, connection: _Connection, batch: Any, t: int) -> None:
+        for proto in batch or ():
+            self._handle_one(connection, proto, t)
+
+    def _handle_one(self, connection: _Connection, proto: Any, t: int) -> None:
         message = m.decode(proto)
         if isinstance(message, m.AKConnect):
             wanted = [a for a, urn in self._free.items() if urn in message.requested_types]
@@ -268,10 +285,10 @@ class MiniKernel:
             if remaining <= 0 or self._stop.is_set():
                 break
             try:
-                connection, proto = self._inbox.get(timeout=min(remaining, QUIET_S if everyone else 0.2))
+                connection, batch = self._inbox.get(timeout=min(remaining, QUIET_S if everyone else 0.2))
             except queue.Empty:
                 if everyone:
                     break
                 continue
-            self._handle(connection, proto, t)
+            self._handle(connection, batch, t)
         self.world.step(self.accepted.get(t, {}))

@@ -16,7 +16,7 @@ import pytest
 
 from rcrs_adapter.cli import main
 from rcrs_adapter.kernel import messages as m
-from rcrs_adapter.kernel.client import ClientOptions, run_client
+from rcrs_adapter.kernel.client import ClientOptions, connect_agents, run_agents, run_client
 from rcrs_adapter.kernel.framing import encode_frame
 from rcrs_adapter.kernel.errors import ConnectRefused, FrameError, KernelClosed, KernelTimeout, ProtocolError
 from rcrs_adapter.kernel.translate import from_kernel_command
@@ -234,13 +234,14 @@ def test_bad_frames_end_the_run_with_a_clear_error(raw, error, text):
     assert str(caught.value).startswith("agent 978, t=1: ")
 
 
-def test_kernel_falling_silent_mid_game(capsys):
+def test_kernel_falling_silent_mid_game():
     world = sim_world(cycles=4)
     with MiniKernel(world, cycles=4, start_after_errors=1, inject={2: None}) as kernel:
-        code = main(["connect", "--port", str(kernel.port), "--agents", "null", "--types", "police",
-                     "--timeout", "0.5"])
-    _, err = capsys.readouterr()
-    assert code == 1 and err == "rcrs connect: error: the kernel sent nothing for 0.5 s (last cycle 1)\n"
+        options = ClientOptions(port=kernel.port, types=("police",), timeout=30)
+        sessions = connect_agents(resolve_agents("null"), options)  # a patient handshake, then
+        with pytest.raises(KernelTimeout, match=r"^the kernel sent nothing for 1 s \(last cycle 1\)$"):
+            run_agents(sessions, dataclasses.replace(options, timeout=1.0))  # an impatient game
+    assert all(s.sock.fileno() == -1 for s in sessions)  # closed on the way out
 
 
 def test_usage_errors_exit_2(capsys):

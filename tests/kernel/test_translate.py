@@ -92,7 +92,17 @@ def test_blockades_gone_from_a_seen_road_or_deleted_are_reported():
     assert observation.deleted == (30, 32)
     assert observation.changes == {10: RoadView(10, (31,))}
     again = perceiver.observe(sense(3, [m.EntityData(Entity.ROAD, 10, {P.BLOCKADES: ()})]))
-    assert again.deleted == (31,)
+    assert again.deleted == (31,)  # 30 and 32 were reported already
+
+
+def test_a_deleted_blockade_is_reported_once():
+    perceiver = Perceiver(20, ENTITIES, CONFIG)
+    perceiver.observe(sense(1, [m.EntityData(Entity.ROAD, 10, {P.BLOCKADES: (30, 31)}),
+                                m.EntityData(Entity.BLOCKADE, 30, {P.POSITION: 10}),
+                                m.EntityData(Entity.BLOCKADE, 31, {P.POSITION: 10})]))
+    assert perceiver.observe(sense(2, deletes=[30])).deleted == (30,)  # the road is not in sight
+    later = perceiver.observe(sense(3, [m.EntityData(Entity.ROAD, 10, {P.BLOCKADES: (31,)})]))
+    assert later.deleted == () and later.changes == {10: RoadView(10, (31,))}
 
 
 def test_undefined_property_falls_back_and_unplaced_humans_are_not_shown():
