@@ -54,11 +54,10 @@ from taems.viz.style import (
 if TYPE_CHECKING:  # pragma: no cover
     from taems.dtc.types import Schedule
 
-__all__ = ["to_dot", "quote", "LEGEND_CLASS", "ANNOTATION_CLASS"]
+__all__ = ["to_dot", "quote", "LEGEND_CLASS"]
 
-#: The ``class`` of nodes and edges that are not part of the TAEMS structure.
+#: The ``class`` of the legend node, the one node that is not part of the structure.
 LEGEND_CLASS = "taems-legend"
-ANNOTATION_CLASS = "taems-annotation"
 
 #: Above this many methods the tree is laid out left to right: a wide fan of leaves
 #: reads better as a column than as a strip thousands of points wide.

@@ -199,6 +199,26 @@ def test_cli_reports_bad_input_and_usage(tmp_path: Path, capsys: pytest.CaptureF
     assert exit_info.value.code == 2
 
 
+def _scheduler_or_skip() -> None:
+    from taems.dtc import schedule
+
+    try:
+        schedule(taems.load(DOT_DATA / "choice.taems"))
+    except NotImplementedError:
+        pytest.skip("taems.dtc.schedule is not written yet")
+
+
+def test_cli_schedule_and_gantt(tmp_path: Path, renderer: str) -> None:
+    _scheduler_or_skip()
+    src = str(DOT_DATA / "choice.taems")
+    out = tmp_path / "plan.svg"
+    assert main(["render", src, "-o", str(out), "--schedule"]) == 0
+    nodes, _ = svg_groups(out.read_bytes())
+    assert sum("taems-scheduled" in (g.get("class") or "") for g in nodes) == 1  # q_exactly_one
+    assert main(["render", src, "-o", str(out), "--gantt"]) == 0
+    assert out.read_text().count('class="taems-bar"') == 1
+
+
 def test_cli_writes_to_stdout(capfdbinary: pytest.CaptureFixture[bytes]) -> None:
     assert main(["render", str(DOT_DATA / "choice.taems"), "-o", "-", "--format", "dot"]) == 0
     assert capfdbinary.readouterr().out.startswith(b'digraph "taems"')
