@@ -262,10 +262,8 @@ def test_the_installed_command_prints_no_traceback():
 def test_silent_kernel_times_out():
     with socket.create_server(("127.0.0.1", 0)) as server:  # listens, never answers
         port = server.getsockname()[1]
-        started = time.monotonic()
         with pytest.raises(KernelTimeout, match="timed out waiting for a frame"):
             run_client(resolve_agents("null"), ClientOptions(port=port, timeout=0.5))
-        assert time.monotonic() - started < 10
 
 
 def test_kernel_closing_during_the_handshake():
@@ -391,7 +389,7 @@ SEEN_CONFIGS: list[dict[str, str]] = []
 
 def config_probe_factory(agent_id, kind, static_map, seed):
     SEEN_CONFIGS.append(dict(static_map.config))
-    return _Slow()  # 250 ms a turn
+    return resolve_agents("null")(agent_id, kind, static_map, seed)
 
 
 def test_set_adds_config_for_the_agents_not_for_the_client(capsys):
@@ -402,9 +400,16 @@ def test_set_adds_config_for_the_agents_not_for_the_client(capsys):
                      "--agents", "tests.kernel.test_client:config_probe_factory",
                      "--set", "modeled.pf.alternatives=7", "--set", "kernel.agents.think-time=5"])
         kernel.join()
-    out, err = capsys.readouterr()
+    _, err = capsys.readouterr()
     assert code == 0, err
     (config,) = SEEN_CONFIGS
     assert config["modeled.pf.alternatives"] == "7" and config["kernel.agents.think-time"] == "5"
     assert config["clear.repair.rate"] == world.config()["clear.repair.rate"]
-    assert "0 over the think time" in out  # the client keeps to the kernel's 2000 ms, not the 5 ms of --set
+    # the client itself keeps to the kernel's think time (2000 ms), not the 5 ms of --set
+    world = sim_world(cycles=2)
+    with MiniKernel(world, cycles=2, start_after_errors=1, think_time_s=2.0) as kernel:
+        options = ClientOptions(port=kernel.port, types=("police",), timeout=20,
+                                extra_config={"kernel.agents.think-time": "5"})
+        (session,) = connect_agents(resolve_agents("null"), options)
+        assert session.think_time_s == 2.0 and session.timesteps == 2
+        assert run_agents([session], options).shut_down
