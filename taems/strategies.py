@@ -73,6 +73,9 @@ from taems.model import (
     Task,
     TaskStructure,
 )
+from taems.testing import AND_LIKE_QAFS as _AND_LIKE
+from taems.testing import SEQUENCE_QAFS as _SEQ
+from taems.testing import activation_times, effective_agent, schedule_problems
 
 __all__ = [
     "distributions",
@@ -87,8 +90,6 @@ __all__ = [
 #: NLE kinds between methods; the others relate a method and a resource.
 NODE_NLE_KINDS = ("enables", "disables", "facilitates", "hinders")
 RESOURCE_NLE_KINDS = ("limits", "consumes", "produces")
-_AND_LIKE = {"q_min", "q_sum_all", "q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"}
-_SEQ = {"q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"}
 
 
 # -- building blocks, made once: building strategies inside every draw is slow -------------------
@@ -557,7 +558,6 @@ def schedules(draw: Any, structure: TaskStructure, *, max_idle: int = 2) -> Any:
     expected costs; ``goodness`` the paper's formula for this one schedule alone.
     """
     from taems.dtc.types import Schedule
-    from taems.testing import activation_times, effective_agent, schedule_problems
 
     if not isinstance(structure, TaskStructure):
         raise InvalidArgument(f"structure={structure!r} must be a TaskStructure")
@@ -593,8 +593,7 @@ def schedules(draw: Any, structure: TaskStructure, *, max_idle: int = 2) -> Any:
     priority = {m: draw(_ints(0, len(chosen))) for m in sorted(chosen, key=order_hint.__getitem__)}
 
     while True:
-        sched = _timed(structure, chosen, idle, priority, order_hint, root, Schedule,
-                       activation_times, effective_agent)
+        sched = _timed(structure, chosen, idle, priority, order_hint, root, Schedule)
         problems = schedule_problems(structure, sched)
         if not problems:
             return sched
@@ -603,7 +602,7 @@ def schedules(draw: Any, structure: TaskStructure, *, max_idle: int = 2) -> Any:
 
 def _timed(structure: TaskStructure, chosen: set[str], idle: dict[str, int],
            priority: dict[str, int], order_hint: dict[str, int], root: str,
-           schedule_cls: Any, activation_times: Any, effective_agent: Any) -> Any:
+           schedule_cls: Any) -> Any:
     """List scheduling: repeatedly start the ready method with the lowest priority
     number as early as its agent, its enablers, its sequence and its window allow."""
     enablers: dict[str, list[NLE]] = {}
@@ -627,13 +626,14 @@ def _timed(structure: TaskStructure, chosen: set[str], idle: dict[str, int],
     todo = set(chosen)
     while todo:
         ready = []
+        active = activation_times(structure, finish)
         for m in todo:
             if not seq_before[m] <= finish.keys():
                 continue
             wait = 0.0
             ok = True
             for n in enablers.get(m, ()):
-                t = activation_times(structure, finish).get(n.source, math.inf)
+                t = active.get(n.source, math.inf)
                 delay = n.delay.expected() if n.delay is not None else 0.0
                 if math.isinf(t):
                     # the enabler may still be scheduled later: wait for it

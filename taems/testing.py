@@ -65,8 +65,10 @@ from taems.model import QAF_ALIASES, TaskStructure
 
 __all__ = ["Problem", "check_schedule", "schedule_problems", "activation_times", "effective_agent"]
 
-_AND_LIKE = {"q_min", "q_sum_all", "q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"}
-_SEQ = {"q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"}
+#: QAFs whose task has quality only when every child has (SPEC 2: AND-like), and the
+#: sequence QAFs among them; taems.strategies builds its schedules with the same sets.
+AND_LIKE_QAFS = frozenset({"q_min", "q_sum_all", "q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"})
+SEQUENCE_QAFS = frozenset({"q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"})
 
 
 @dataclass(frozen=True)
@@ -121,7 +123,7 @@ def activation_times(structure: TaskStructure, finish: Mapping[str, float]) -> d
             qaf = QAF_ALIASES.get(structure.task(label).qaf, structure.task(label).qaf)
             if not kids:
                 t = math.inf
-            elif qaf in _AND_LIKE:
+            elif qaf in AND_LIKE_QAFS:
                 t = max(kids)
             else:
                 t = min(kids)
@@ -236,7 +238,7 @@ def schedule_problems(structure: TaskStructure, schedule: Any) -> list[Problem]:
                 culprit = next(m for m in _covers(structure, used[1]) if m in begin)
                 out.append(Problem("qaf", culprit, f"{t.label} is q_exactly_one but the schedule runs "
                                    f"{len(used)} of its children: {', '.join(used)}"))
-        elif qaf in _SEQ:
+        elif qaf in SEQUENCE_QAFS:
             previous: tuple[str, float] | None = None
             for k in kids:
                 ms = [m for m in _covers(structure, k) if m in begin]

@@ -47,6 +47,7 @@ from taems.viz.style import (
     NLE_STYLES,
     NO_AGENT_COLOUR,
     agent_colours,
+    darker,
     fmt_number,
     fmt_window,
 )
@@ -282,7 +283,7 @@ def to_dot(
             "style": "filled",
         }
         if t.agent:
-            attrs.update(color=_darker(colours.get(t.agent, NO_AGENT_COLOUR)), penwidth="2")
+            attrs.update(color=darker(colours.get(t.agent, NO_AGENT_COLOUR)), penwidth="2")
         if schedule is not None:
             if t.label in chosen_tasks:
                 attrs.update(penwidth="2.5", color="#000000")
@@ -458,9 +459,3 @@ def _legend(
 
 def _label_html_caption(lines: list[str]) -> str:
     return "<" + "<br/>".join(_html(x) for x in lines) + ">"
-
-
-def _darker(colour: str) -> str:
-    """The same hue at 60% brightness: a border that goes with an agent's fill."""
-    r, g, b = (int(colour[i : i + 2], 16) for i in (1, 3, 5))
-    return "#{:02x}{:02x}{:02x}".format(*(int(x * 0.6) for x in (r, g, b)))

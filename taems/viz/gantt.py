@@ -22,7 +22,7 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING
 from xml.sax.saxutils import escape
 
-from taems.viz.style import NO_AGENT_COLOUR, agent_colours, fmt_number
+from taems.viz.style import NO_AGENT_COLOUR, agent_colours, darker, fmt_number
 
 if TYPE_CHECKING:  # pragma: no cover
     from taems.dtc.types import Schedule
@@ -53,9 +53,6 @@ def _nice_step(span: float, max_ticks: int = 10) -> float:
     return 10 * power  # pragma: no cover
 
 
-def _darker(colour: str) -> str:
-    r, g, b = (int(colour[i : i + 2], 16) for i in (1, 3, 5))
-    return "#{:02x}{:02x}{:02x}".format(*(int(x * 0.6) for x in (r, g, b)))
 
 
 def _fit(text: str, width_px: float, fallback: str) -> str:
@@ -200,12 +197,12 @@ def gantt(
             est, dl = windows[m]
             wy = y + _BAR + 4
             out.append(f'<line class="taems-window" x1="{x(est)}" y1="{wy}" x2="{x(dl)}" y2="{wy}" '
-                       f'stroke="{_darker(fill)}" stroke-width="2"/>')
+                       f'stroke="{darker(fill)}" stroke-width="2"/>')
             if not math.isinf(dl):
                 out.append(f'<line class="taems-window-deadline" x1="{x(dl)}" y1="{wy - 4}" '
                            f'x2="{x(dl)}" y2="{wy + 3}" stroke="{_DEADLINE}" stroke-width="2"/>')
         out.append(f'<rect class="taems-bar" x="{x0}" y="{y}" width="{w}" height="{_BAR}" rx="4" '
-                   f'fill="{fill}" stroke="{_darker(fill)}"><title>{escape(m)}: '
+                   f'fill="{fill}" stroke="{darker(fill)}"><title>{escape(m)}: '
                    f'{fmt_number(s)} to {fmt_number(f)}</title></rect>')
         text = _fit(f"{i + 1}. {m}", w, str(i + 1))
         if text:

@@ -25,6 +25,7 @@ __all__ = [
     "NleStyle",
     "agent_colours",
     "check_colour",
+    "darker",
     "fmt_number",
     "fmt_window",
 ]
@@ -91,6 +92,16 @@ def agent_colours(
     for a, c in (overrides or {}).items():
         out[a] = check_colour(c)
     return out
+
+
+def darker(colour: str, factor: float = 0.6) -> str:
+    """The same hue at ``factor`` of the brightness: a border that goes with a fill.
+
+    >>> darker("#a6cee3")
+    '#637b88'
+    """
+    r, g, b = (int(colour[i : i + 2], 16) for i in (1, 3, 5))
+    return "#{:02x}{:02x}{:02x}".format(*(int(x * factor) for x in (r, g, b)))
 
 
 def fmt_number(x: float) -> str:
