@@ -1,12 +1,15 @@
 """``rcrs replay run.jsonl``: one self-contained HTML file that plays a run.
 
     rcrs replay run.jsonl [--scenario DIR] [--map DIR] [--config DIR] -o replay.html
+                [--screenshot shot.png [--cycle N] [--select ID]]
 
 The file has no outside references (script, style and data inline): open it in a
 browser from disk. The map comes from the scenario the run was made on: give it
 with ``--scenario``, or leave it out when the log's scenario name is a folder
 beside the log, in the working directory or in ``examples/scenarios``. Exit
-codes: 0 success, 1 bad input, 2 usage.
+codes: 0 success, 1 bad input, 2 usage. ``--screenshot`` also takes a picture of
+the replay at ``--cycle`` with human ``--select`` clicked, in headless Chromium
+(selenium, Debian's chromium and chromium-driver).
 """
 
 from __future__ import annotations
@@ -40,6 +43,9 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("--map", dest="map_dir", metavar="DIR", help="the map folder (or map.gml) to use")
     parser.add_argument("--config", dest="config_dir", metavar="DIR", help="the config folder (or .cfg file) to use")
     parser.add_argument("-o", "--out", required=True, metavar="FILE", help="the HTML file to write")
+    parser.add_argument("--screenshot", metavar="PNG", help="also save a screenshot of the replay (headless Chromium)")
+    parser.add_argument("--cycle", type=int, metavar="N", help="the cycle of the screenshot (default: the last)")
+    parser.add_argument("--select", type=int, metavar="ID", help="the human clicked in the screenshot")
     parser.set_defaults(func=run)
 
 
@@ -60,7 +66,11 @@ def run(args: argparse.Namespace) -> int:
                                "or in examples/scenarios: give it with --scenario", file=args.log)
         scenario = load_scenario(scenario_path, map_dir=args.map_dir, config_dir=args.config_dir)
         write_replay(scenario, log, args.out)
-    except (SimError, OSError) as err:
+        if args.screenshot is not None:
+            from rcrs_adapter.viz.browser import screenshot_replay
+
+            screenshot_replay(args.out, args.screenshot, cycle=args.cycle, select=args.select)
+    except (SimError, OSError, RuntimeError) as err:
         print(f"rcrs replay: error: {err}", file=sys.stderr)
         return 1
     return 0

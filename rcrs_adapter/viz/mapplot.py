@@ -135,7 +135,8 @@ def draw_scene(scene: Scene, ax: Any, *, legend: bool = True, colorbar: bool = T
     if legend:
         ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     if colorbar and mappable is not None:
-        bar = ax.figure.colorbar(mappable, ax=ax, shrink=0.35, anchor=(0.0, 0.0), pad=0.02)
+        # a short bar under the legend, beside the map (axes coordinates)
+        bar = ax.figure.colorbar(mappable, cax=ax.inset_axes((1.03, 0.02, 0.025, 0.3)))
         bar.set_label("civilian HP", fontsize=8)
         bar.ax.tick_params(labelsize=7)
     if title:
@@ -151,9 +152,11 @@ def _scale_bar(ax: Any, width_m: float) -> None:
 
     length = scale_bar_length_m(width_m)
     label = f"{length:g} m" if length < 1000 else f"{length / 1000:g} km"
-    ax.add_artist(AnchoredSizeBar(ax.transData, length, label, "lower right", pad=0.4, borderpad=0.6,
-                                  sep=3, frameon=True, size_vertical=0.004 * width_m,
-                                  fontproperties=FontProperties(size=8)))
+    # beside the map, above the HP bar: inside it would hide whatever stands in its corner
+    ax.add_artist(AnchoredSizeBar(ax.transData, length, label, "lower left", pad=0.2, borderpad=0.0,
+                                  sep=3, frameon=False, size_vertical=0.006 * width_m,
+                                  fontproperties=FontProperties(size=8), bbox_to_anchor=(1.03, 0.37),
+                                  bbox_transform=ax.transAxes))
 
 
 def scene_figure(scene: Scene, *, size_in: float = 7.0):  # noqa: ANN201 - a matplotlib Figure

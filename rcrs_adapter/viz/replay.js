@@ -382,10 +382,10 @@
   const esc = (v) => String(v).replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]);
   const fmt = (v) => (typeof v === "number" ? (Number.isInteger(v) ? String(v) : v.toFixed(3)) : esc(v));
   function commandText(c) {
-    if (c.type === "Move") return `Move via ${c.path.length} areas` + (c.x != null ? ` to (${fmt(c.x)}, ${fmt(c.y)})` : "");
+    if (c.type === "Move") return `Move via ${c.path.length} areas` + (c.x != null ? ` to (${(c.x / 1000).toFixed(1)}, ${(c.y / 1000).toFixed(1)}) m` : "");
     if (c.type === "Clear" || c.type === "Rescue" || c.type === "Load") return `${c.type} ${c.target}`;
     if (c.type === "Speak") return `Speak ch ${c.channel}, ${c.bytes} B`;
-    if (c.type === "ClearArea") return `ClearArea (${fmt(c.x)}, ${fmt(c.y)})`;
+    if (c.type === "ClearArea") return `ClearArea toward (${(c.x / 1000).toFixed(1)}, ${(c.y / 1000).toFixed(1)}) m`;
     return c.type;
   }
   function showInfo(id) {

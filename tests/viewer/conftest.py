@@ -5,7 +5,6 @@ pictures and the replay are checked against); a headless Chromium."""
 from __future__ import annotations
 
 import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -16,12 +15,6 @@ from tests.conftest import EXAMPLES, need_program
 SCENARIO = EXAMPLES / "scenarios" / "score-3"
 CYCLES = 40
 SEED = 7
-
-CHROMIUM_FLAGS = (
-    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-    "--disable-background-networking", "--disable-component-update", "--disable-sync",
-    "--window-size=1400,900", "--force-device-scale-factor=1",
-)  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -62,26 +55,13 @@ def chromium():
     """A headless Debian Chromium driven by selenium and chromedriver."""
     need_program("chromium", "the replay viewer is tested in a real browser")
     need_program("chromedriver", "selenium drives chromium through chromium-driver")
-    import shutil
-
     try:
-        from selenium import webdriver
-    except ImportError:  # selenium is in the dev extra, which CI installs
+        import selenium  # noqa: F401 - in the dev extra, which CI installs
+    except ImportError:
         if os.environ.get("TAEMS_CI_NO_SKIP"):
             pytest.fail("selenium is required in CI (pip install -e .[dev])")
         pytest.skip("selenium not installed")
-    from selenium.webdriver.chrome.service import Service
+    from rcrs_adapter.viz.browser import chromium as start_chromium
 
-    options = webdriver.ChromeOptions()
-    options.binary_location = shutil.which("chromium")
-    for flag in CHROMIUM_FLAGS:
-        options.add_argument(flag)
-    profile = tempfile.TemporaryDirectory(prefix="chromium-profile-")
-    options.add_argument(f"--user-data-dir={profile.name}")
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service(shutil.which("chromedriver")), options=options)
-    try:
+    with start_chromium() as driver:
         yield driver
-    finally:
-        driver.quit()
-        profile.cleanup()
