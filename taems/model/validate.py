@@ -52,6 +52,7 @@ import math
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
+from taems.diagnostics import sort_key
 from taems.errors import (
     BadDistribution,
     CycleError,
@@ -451,10 +452,9 @@ def _strongly_connected(graph: dict[str, list[str]]) -> Iterator[list[str]]:
                         yield comp
 
 
-def _cycle_in(component: list[str], graph: dict[str, list[str]]) -> list[str]:
-    """One cycle through the component's first node (in definition order), by BFS."""
+def _cycle_in(component: Iterable[str], graph: dict[str, list[str]], start: str) -> list[str]:
+    """One cycle through ``start`` inside the component, by breadth-first search."""
     members = set(component)
-    start = component[0]
     prev: dict[str, str] = {}
     frontier = [start]
     while frontier:
@@ -467,12 +467,12 @@ def _cycle_in(component: list[str], graph: dict[str, list[str]]) -> list[str]:
                     path = [v]
                     while path[-1] != start:
                         path.append(prev[path[-1]])
-                    return [start, *reversed(path[:-1]), start] if v != start else [start, start]
+                    return [*reversed(path), start]
                 if w not in prev:
                     prev[w] = v
                     nxt.append(w)
         frontier = nxt
-    return [start, start]  # pragma: no cover - a component always holds a cycle
+    raise AssertionError("a strongly connected component always holds a cycle")  # pragma: no cover
 
 
 def _order(labels: Iterable[str], position: dict[str, int]) -> list[str]:
@@ -490,7 +490,7 @@ def _cycles(
         if len(comp) == 1:
             continue  # a node naming itself is reported by _links
         tree_ok = False
-        cycle = _cycle_in(comp, tree)
+        cycle = _cycle_in(comp, tree, comp[0])
         r.error(
             "E204",
             f"cycle in subtasks: {' -> '.join(cycle)}",
@@ -511,12 +511,10 @@ def _cycles(
     if not enables:
         return True
     for comp in _strongly_connected(graph):
-        comp = _order(comp, position)
-        # Start the cycle at an enables source so the message reads as a chain of enables.
-        sources = [a for (a, b) in enables if a in comp and b in comp]
-        comp = _order(dict.fromkeys(sources + comp), position)
-        comp.sort(key=lambda x: x not in sources)
-        cycle = _cycle_in(comp, graph)
+        members = set(comp)
+        # Start at an enables source, so the message reads as a chain of enables.
+        sources = {a for (a, b) in enables if a in members and b in members}
+        cycle = _cycle_in(members, graph, _order(sources, position)[0])
         links = [enables[(a, b)] for a, b in zip(cycle, cycle[1:]) if (a, b) in enables]
         hops = []
         for a, b in zip(cycle, cycle[1:]):
@@ -536,14 +534,18 @@ def _windows(s: TaskStructure, r: _Report, nodes: dict[str, Form]) -> None:
     ``deadline`` (an error), or a window that is empty only once intersected along
     its paths from the root (a warning, at the node where it becomes empty and not
     at every node below)."""
-    # (earliest start, who set it), (deadline, who set it), computed top-down.
-    window: dict[str, tuple[tuple[float, str | None], tuple[float, str | None]]] = {}
+    # Per node: (earliest start, the node that set it), (deadline, the node that set
+    # it), computed top-down; an absent bound is -inf / inf, set by nobody.
+    Bound = tuple[float, "str | None"]
+    window: dict[str, tuple[Bound, Bound]] = {}
 
-    def own(label: str) -> tuple[tuple[float, str | None], tuple[float, str | None]]:
+    def own(label: str) -> tuple[Bound, Bound]:
         n = nodes[label]
-        est = (n.earliest_start_time, label) if n.earliest_start_time is not None else (-math.inf, None)  # type: ignore[union-attr]
-        dl = (n.deadline, label) if n.deadline is not None else (math.inf, None)  # type: ignore[union-attr]
-        return est, dl  # type: ignore[return-value]
+        est, dl = n.earliest_start_time, n.deadline  # type: ignore[union-attr]
+        return (
+            (est, label) if est is not None else (-math.inf, None),
+            (dl, label) if dl is not None else (math.inf, None),
+        )
 
     parents = {label: [p for p in s.parents(label) if p in nodes] for label in nodes}
     for start in nodes:
@@ -632,11 +634,7 @@ def check(structure: TaskStructure) -> list[Diagnostic]:
     _agents(structure, r, nodes)
     if tree_ok:
         _windows(structure, r, nodes)
-    order = {id(d): i for i, d in enumerate(r.diagnostics)}
-    return sorted(
-        r.diagnostics,
-        key=lambda d: (d.span is None, d.span.line if d.span else 0, d.span.col if d.span else 0, order[id(d)]),
-    )
+    return sorted(r.diagnostics, key=sort_key)  # stable: ties keep the order found
 
 
 def validate(structure: TaskStructure) -> TaskStructure:
