@@ -3,14 +3,15 @@
     rcrs connect [--host 127.0.0.1] [--port 27931]
                  [--agents default|modeled|PACKAGE.MODULE:FACTORY]
                  [--types police,ambulance,fire] [--timeout S] [--seed N]
-                 [--set KEY=VALUE ...] [--max-agents N] [--verbose]
+                 [--set KEY=VALUE ...] [--max-agents N] [--log FILE] [--verbose]
 
 Connects one agent per free entity of the given types (each its own TCP
 connection, as RCRS's launchers do), runs each agent every cycle and exits when
 the kernel shuts down, printing one summary line. ``--timeout`` is the longest
 wait for the kernel at any point (default 600 s: the kernel waits for all its
 agents before cycle 1). ``--set`` adds config keys the kernel does not send (the
-modeled team's ``modeled.*``). Exit codes: 0 when the kernel shut down, 1 when
+modeled team's ``modeled.*``). ``--log FILE`` writes every agent turn as JSON lines
+(:mod:`rcrs_adapter.kernel.log`). Exit codes: 0 when the kernel shut down, 1 when
 nothing listens, no entity is free, the kernel closes a connection without
 Shutdown, a frame is malformed or the kernel falls silent (one line on stderr),
 2 usage.
@@ -78,6 +79,7 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("--set", dest="extra", type=_key_value, action="append", default=[], metavar="KEY=VALUE",
                         help="add a config key for the agents (repeatable), e.g. modeled.pf.alternatives=5")
     parser.add_argument("--max-agents", type=int, metavar="N", help="take at most N entities")
+    parser.add_argument("--log", metavar="FILE", help="write every agent turn as JSON lines to FILE")
     parser.add_argument("--verbose", "-v", action="store_true", help="log every connection and cycle")
     parser.set_defaults(func=run)
 
@@ -98,9 +100,11 @@ def run(args: argparse.Namespace) -> int:
     logger.addHandler(handler)
     logger.setLevel(logging.DEBUG if args.verbose else logging.WARNING)
     logger.propagate = False
+    log_file = None
     try:
         try:
-            from rcrs_adapter.kernel.client import ClientOptions, run_client
+            from rcrs_adapter.kernel.client import ClientOptions, connect_agents, run_agents
+            from rcrs_adapter.kernel.log import GameLog
         except ImportError as error:
             print(f"rcrs connect: error: the kernel client needs the protobuf package "
                   f"(pip install 'taems[kernel]'): {error}", file=sys.stderr)
@@ -109,11 +113,25 @@ def run(args: argparse.Namespace) -> int:
                                 seed=args.seed, name=f"rcrs_adapter {args.agents}", extra_config=dict(args.extra),
                                 max_agents=args.max_agents)
         factory = resolve_agent_factory(args.agents)
-        summary = run_client(factory, options)
-    except (SimError, AgentSpecError, ValueError) as error:
+        if args.log:
+            log_file = open(args.log, "w", encoding="utf-8")  # noqa: SIM115 - closed below
+        sessions = connect_agents(factory, options)
+        game_log = None
+        if log_file is not None:
+            game_log = GameLog(log_file)
+            game_log.header(f"{args.host}:{args.port}", {s.agent_id: s.kind for s in sessions},
+                            sessions[0].agent_config)
+        summary = run_agents(sessions, options, game_log.turn_of if game_log is not None else None)
+        if game_log is not None:
+            game_log.footer({"agents": len(summary.agents), "last_time": summary.last_time,
+                             "cycles": summary.cycles, "slow_cycles": summary.slow_cycles,
+                             "failed_cycles": summary.failed_cycles, "shut_down": summary.shut_down})
+    except (SimError, AgentSpecError, ValueError, OSError) as error:
         print(f"rcrs connect: error: {error}", file=sys.stderr)
         return 1
     finally:
         logger.removeHandler(handler)
+        if log_file is not None:
+            log_file.close()
     print(summary.line())
     return 0

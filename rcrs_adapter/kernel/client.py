@@ -37,7 +37,7 @@ from rcrs_adapter.kernel.framing import MAX_FRAME_BYTES, FrameReader, encode_fra
 from rcrs_adapter.kernel.rcrs_pb2 import MessageProto
 from rcrs_adapter.kernel.translate import Perceiver, static_map_from_entities, to_kernel_command
 from rcrs_adapter.kernel.urns import AGENT_TYPES, ENTITY_KINDS, HUMAN_ENTITIES, Control, Entity, urn_name
-from rcrs_adapter.sim.api import Agent, AgentFactory, StaticMap
+from rcrs_adapter.sim.api import Agent, AgentFactory, Command, Observation, StaticMap
 from rcrs_adapter.sim.kernel import cfg_int
 from rcrs_adapter.sim.scenario import random_stream
 
@@ -46,6 +46,7 @@ __all__ = [
     "ClientOptions",
     "AgentSession",
     "RunSummary",
+    "TurnHook",
     "agent_seed",
     "connect_agents",
     "run_agents",
@@ -106,6 +107,8 @@ class AgentSession:
     shut_down: bool = False
     #: the game's last cycle (``kernel.timesteps``; unknown: no limit)
     timesteps: float = float("inf")
+    #: the config the agent was given (the kernel's, with ``extra_config``)
+    agent_config: Mapping[str, str] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -252,10 +255,15 @@ def _start_session(sock: socket.socket, reply: m.KAConnectOK, static_map: Static
     sock.settimeout(options.timeout)
     timesteps = cfg_int(kernel_config, "kernel.timesteps", 0)
     return AgentSession(sock, agent_id, kind, agent, perceiver, think_ms / 1000.0,
-                        FrameReader(options.max_frame_bytes), timesteps=timesteps if timesteps > 0 else float("inf"))
+                        FrameReader(options.max_frame_bytes), timesteps=timesteps if timesteps > 0 else float("inf"),
+                        agent_config=static_map.config)
 
 
-def _act(session: AgentSession, sense: m.KASense, received: float) -> None:
+#: ``on_turn(session, observation, commands)``: called after each agent's turn.
+TurnHook = Callable[[AgentSession, Observation, Sequence[Command]], Any]
+
+
+def _act(session: AgentSession, sense: m.KASense, received: float, on_turn: TurnHook | None) -> None:
     if sense.agent_id != session.agent_id:
         raise ProtocolError(f"KASense for agent {sense.agent_id} on the connection of agent {session.agent_id}")
     observation = session.perceiver.observe(sense)
@@ -267,6 +275,8 @@ def _act(session: AgentSession, sense: m.KASense, received: float) -> None:
         session.failed_cycles += 1
         log.warning("agent %d (%s) failed at t=%d: %s: %s", session.agent_id, session.kind, sense.time,
                     type(error).__name__, error)
+        if on_turn is not None:
+            on_turn(session, observation, [])
         return
     taken = _time.monotonic() - received
     if taken > session.think_time_s:
@@ -292,12 +302,15 @@ def _act(session: AgentSession, sense: m.KASense, received: float) -> None:
         except OSError as error:
             # the kernel may have shut down meanwhile: reading tells (Shutdown or EOF)
             log.debug("agent %d: sending at t=%d failed: %s", session.agent_id, sense.time, error)
+    if on_turn is not None:
+        on_turn(session, observation, commands)
 
 
 def run_agents(sessions: Sequence[AgentSession], options: ClientOptions,
-               on_cycle: Callable[[AgentSession, int], Any] | None = None) -> RunSummary:
+               on_turn: TurnHook | None = None) -> RunSummary:
     """Serve every session until the kernel shuts them all down (or an error).
-    ``on_cycle(session, time)`` is called after each agent's turn."""
+    ``on_turn(session, observation, commands)`` is called after each agent's turn
+    (``commands`` empty when the agent raised)."""
     selector = selectors.DefaultSelector()
     open_sessions = {s.sock.fileno(): s for s in sessions if not s.shut_down}
     try:
@@ -340,9 +353,7 @@ def run_agents(sessions: Sequence[AgentSession], options: ClientOptions,
                     except KernelError as error:
                         raise type(error)(f"agent {session.agent_id}, t={session.time}: {error}") from None
                     assert isinstance(sense, m.KASense)
-                    _act(session, sense, received)
-                    if on_cycle is not None:
-                        on_cycle(session, sense.time)
+                    _act(session, sense, received, on_turn)
                 if session.shut_down:
                     selector.unregister(session.sock)
                     del open_sessions[session.sock.fileno()]
@@ -361,6 +372,6 @@ def run_agents(sessions: Sequence[AgentSession], options: ClientOptions,
     )
 
 
-def run_client(factory: AgentFactory, options: ClientOptions) -> RunSummary:
+def run_client(factory: AgentFactory, options: ClientOptions, on_turn: TurnHook | None = None) -> RunSummary:
     """Connect the agents and run them to the kernel's Shutdown."""
-    return run_agents(connect_agents(factory, options), options)
+    return run_agents(connect_agents(factory, options), options, on_turn)

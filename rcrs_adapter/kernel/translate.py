@@ -197,7 +197,7 @@ class Perceiver:
             if urn == Entity.BLOCKADE:
                 deleted.add(entity_id)
                 # reported now: not again when its road is next seen without it
-                self._known_blockades.get(props.get(P.POSITION), set()).discard(entity_id)
+                self._known_blockades.get(int(props.get(P.POSITION) or 0), set()).discard(entity_id)
         changes: dict[EntityId, EntityView] = {}
         for entity_id in dict.fromkeys(changed):
             if entity_id == self.agent_id or entity_id not in memory:

@@ -5,6 +5,7 @@ and send is checked against the simulator itself."""
 from __future__ import annotations
 
 import dataclasses
+import json
 import logging
 import socket
 import struct
@@ -185,6 +186,28 @@ def test_rcrs_connect_cli_runs_a_game(capsys):
     assert out.startswith("1 agents (1 police, 0 ambulance, 0 fire); last cycle 3") and "shut down" in out
     police = [a for a, k in world.env.static_map.agents.items() if k == "police"]
     assert all(type(c) is m.AKRest for _, _, c in kernel.received) and {a for a, _, _ in kernel.received} == set(police)
+
+
+def test_rcrs_connect_log(tmp_path, capsys):
+    world = sim_world(cycles=3)
+    log = tmp_path / "game.jsonl"
+    with MiniKernel(world, cycles=3, start_after_errors=3) as kernel:
+        code = main(["connect", "--port", str(kernel.port), "--agents", "null", "--log", str(log), "--timeout", "30"])
+        kernel.join()
+    assert code == 0, capsys.readouterr().err
+    rows = [json.loads(line) for line in log.read_text().splitlines()]
+    header, turns, footer = rows[0], rows[1:-1], rows[-1]
+    agents = world.env.static_map.agents
+    assert header["kernel"] == f"127.0.0.1:{kernel.port}"
+    assert header["agents"] == [[a, agents[a]] for a in sorted(agents)]
+    assert header["config"]["kernel.timesteps"] == "3"
+    assert sorted((r["t"], r["agent"]) for r in turns) == [(t, a) for t in (1, 2, 3) for a in sorted(agents)]
+    assert all(r["commands"] == [{"type": "Rest"}] and r["kind"] == agents[r["agent"]] for r in turns)
+    first = next(r for r in turns if r["t"] == 1 and r["agent"] == 978)
+    me = world.sensed[(978, 1)].me
+    assert first["me"] == [me.position, round(me.x), round(me.y), me.hp, me.damage, me.buriedness]
+    assert footer == {"summary": {"agents": 3, "last_time": 3, "cycles": 9, "slow_cycles": 0,
+                                  "failed_cycles": 0, "shut_down": True}}
 
 
 def _free_port() -> int:
@@ -413,3 +436,16 @@ def test_set_adds_config_for_the_agents_not_for_the_client(capsys):
         (session,) = connect_agents(resolve_agents("null"), options)
         assert session.think_time_s == 2.0 and session.timesteps == 2
         assert run_agents([session], options).shut_down
+
+
+def test_the_log_keeps_the_modeled_police_reasoning(tmp_path):
+    world = sim_world(cycles=5)
+    log = tmp_path / "game.jsonl"
+    with MiniKernel(world, cycles=5, start_after_errors=1) as kernel:
+        code = main(["connect", "--port", str(kernel.port), "--agents", "modeled", "--types", "police",
+                     "--log", str(log), "--timeout", "30"])
+        kernel.join()
+    assert code == 0
+    turns = [json.loads(line) for line in log.read_text().splitlines()][1:-1]
+    traces = [r["trace"] for r in turns if "trace" in r]
+    assert traces and all(isinstance(t, dict) for t in traces)
