@@ -33,7 +33,7 @@ from rcrs_adapter.sim.api import (
 if TYPE_CHECKING:  # pragma: no cover
     from shapely.geometry import Polygon
 
-__all__ = ["ModeledAgent", "Router", "Outbox", "VOICE", "AGENT_RADIUS_MM"]
+__all__ = ["ModeledAgent", "Router", "Outbox", "VOICE", "AGENT_RADIUS_MM", "DOOR_SIGHT_MM", "edge_between"]
 
 VOICE = 0
 #: From this close to a building's door an agent sees into it (mm).
@@ -137,6 +137,7 @@ class Outbox:
         key = (type(message), message.id)
         old = self._pending.get(key)
         if old is not None and old.message == message and old.priority == priority:
+            old.repeats_left = max(old.repeats_left, repeats)
             return
         self._pending[key] = _Pending(message, priority, now, repeats)
 
@@ -146,8 +147,17 @@ class Outbox:
     def __contains__(self, key: tuple[type, EntityId]) -> bool:
         return key in self._pending
 
-    def next_message(self, now: int) -> bytes | None:
-        due = [(p.priority, p.next_time, k) for k, p in self._pending.items() if p.next_time <= now]
+    def keys(self) -> list[tuple[type, EntityId]]:
+        return list(self._pending)
+
+    def next_message(self, now: int, *, listener: type | None = None) -> bytes | None:
+        """The message to speak now: the most urgent one due. With ``listener`` (a
+        message type someone who needs it is in range for), every pending message
+        of that type is due: the longest unspoken first."""
+        due = [
+            (p.priority, p.next_time, k) for k, p in self._pending.items()
+            if p.next_time <= now or (listener is not None and k[0] is listener)
+        ]
         if not due:
             return None
         _, _, key = min(due, key=lambda t: (t[0], t[1], t[2][1]))
@@ -185,13 +195,14 @@ class ModeledAgent:
         self.clear_reach = self.clear_distance - 1000.0
         self.me: HumanView | None = None
         self.observation: Observation | None = None
-        #: road -> the cycle until which routes avoid it (it stopped us)
+        #: road -> the cycle since which routes avoid it (it blocks the way)
         self._avoid: dict[EntityId, int] = {}
         #: target area -> times the agent got stuck going there
         self._stuck_on: dict[EntityId, int] = {}
         #: target area -> the cycle until which it is set aside
         self._set_aside: dict[EntityId, int] = {}
         self._cluster: frozenset[EntityId] | None = None
+        self._free_cache: dict[EntityId, tuple[tuple, list]] = {}
         self._searching: tuple[EntityId, ...] = ()
         self._looked_into: set[EntityId] = set()
         #: (cycle, x, y) where civilians' calls were heard lately
@@ -226,6 +237,9 @@ class ModeledAgent:
         self._calls = [c for c in self._calls if c[0] >= horizon][-8:]
         self._update_stuck(observation.me)
         self._look_into_buildings()
+        # an area reached is reachable after all
+        self._set_aside.pop(observation.me.position, None)
+        self._stuck_on.pop(observation.me.position, None)
         trapped = self.trapped_in()
         if trapped is not None and self.kind != "police":
             self.announce_blockade(trapped, priority=0)  # the most blocked a path can be
@@ -233,7 +247,14 @@ class ModeledAgent:
         action = self.decide()
         self._moving = isinstance(action, Move)
         commands: list[Command] = [] if action is None else [action]
-        data = self.outbox.next_message(self.time)
+        for key in [k for k in self.outbox.keys() if k[0] is protocol.BlockadeMessage and k[1] in self.memory.gone]:
+            self.outbox.withdraw(*key)
+        police_near = self.kind != "police" and any(
+            v.kind == "police" and self.memory.seen_now(v.id)
+            and math.hypot(v.x - self.point[0], v.y - self.point[1]) < self.voice_range_mm
+            for v in self.memory.humans.values()
+        )
+        data = self.outbox.next_message(self.time, listener=protocol.BlockadeMessage if police_near else None)
         if data is not None:
             commands.append(Speak(VOICE, data))
         return commands
@@ -323,23 +344,37 @@ class ModeledAgent:
         return None if best is None else best[1]
 
     def travel(self, target: EntityId, x: float | None = None, y: float | None = None) -> Command:
-        """Walk toward area ``target``. When stuck, speak the blockade that stops
-        the agent (paper 5.3) and, if ``modeled.reroute_penalty_mm`` > 0, prefer
-        routes around its road for ``repeat_cycles`` cycles. A target it stays
-        stuck on ``give_up_after`` times is set aside (:meth:`unreachable`) for
-        ``give_up_cycles`` cycles, so the agent turns to another one meanwhile."""
+        """Walk toward area ``target``, around what blocks the way.
+
+        Before moving, the agent applies the movement rule to the blockades it has
+        seen along the next steps (:meth:`first_blocked`); a road it cannot pass
+        is avoided (``modeled.reroute_penalty_mm`` added to routes through it, for
+        as long as it knows blockades there) and its blocker spoken (paper 5.3),
+        and the route is planned again. When stuck all the same, it speaks the
+        nearest blockade on its way. A target it stays stuck on
+        ``give_up_after`` times is set aside (:meth:`unreachable`) for
+        ``give_up_cycles`` cycles, so the agent turns to another meanwhile."""
         self._refresh_penalties()
         path = self.router.path(self.position, target)
         if path is None:
             return Rest()
+        blocked = self.first_blocked(path)
+        for _ in range(3):
+            if blocked is None or self.config.reroute_penalty_mm <= 0:
+                break
+            road = path[blocked[0]]
+            if road in (target, self.position) or road in self._avoid:
+                break
+            self._avoid[road] = self.time
+            self._refresh_penalties()
+            path = self.router.path(self.position, target) or path
+            blocked = self.first_blocked(path)
+        if blocked is not None:  # no way around: ask for this one to be cleared
+            self.announce_blockade(blocked[1], priority=0)
         if self.stuck:
             blocker = self.blocking_blockade(path)
             if blocker is not None:
                 self.announce_blockade(blocker, priority=0)
-                if self.config.reroute_penalty_mm > 0 and blocker.position != target:
-                    self._avoid[blocker.position] = self.time + self.config.repeat_cycles
-                    self._refresh_penalties()
-                    path = self.router.path(self.position, target) or path
             self.reset_stuck()
             count = self._stuck_on.get(target, 0) + 1
             self._stuck_on[target] = count
@@ -355,11 +390,8 @@ class ModeledAgent:
         return until is not None and until >= self.time
 
     def _refresh_penalties(self) -> None:
-        self._avoid = {
-            road: until
-            for road, until in self._avoid.items()
-            if until >= self.time and self.memory.blockades_on(road)
-        }
+        # a road stays avoided while the agent still knows blockades on it
+        self._avoid = {road: since for road, since in self._avoid.items() if self.memory.blockades_on(road)}
         self.router.set_penalties({road: self.config.reroute_penalty_mm for road in self._avoid})
 
     def search(self) -> Command:
@@ -394,6 +426,19 @@ class ModeledAgent:
             return Rest()
         self._searching = tuple(doors[target])
         return self.travel(target)
+
+    def route_open(self, target: EntityId) -> bool:
+        """Whether the shortest route to ``target`` looks passable all the way, by
+        the blockades the agent has seen (unseen roads count as open)."""
+        path = self.router.path(self.position, target)
+        return path is not None and self.first_blocked(path, lookahead=len(path)) is None
+
+    def search_left(self) -> bool:
+        """Whether some building is still to be searched (and not set aside)."""
+        return any(
+            a.kind not in ("road", "hydrant", "refuge") and not self.searched(a.id) and not self.unreachable(a.id)
+            for a in self.static_map.areas.values()
+        )
 
     def searched(self, building: EntityId) -> bool:
         return building in self._looked_into
@@ -431,29 +476,105 @@ class ModeledAgent:
         return self._cluster
 
     def follow_target(self, kinds: Sequence[str]) -> EntityId | None:
-        """The area of the nearest teammate of ``kinds`` seen in the last
-        ``repeat_cycles`` cycles, or None when one is already within half the voice
-        range (or none is known): where to wait to hear the team's messages."""
-        best: tuple[float, EntityId] | None = None
+        """The area where the teammate of ``kinds`` seen most recently was last seen,
+        or None when one is within half the voice range now (or none is known):
+        where to go to hear the team's messages. A teammate not found where it was
+        last seen is dropped (the memory marks it missing) until seen again."""
+        best: tuple[int, float, EntityId] | None = None
         dist, _ = self.router.tree(self.position)
-        horizon = self.time - self.config.repeat_cycles
         for view in self.memory.humans.values():
             if view.kind not in kinds or view.id == self.id or view.position not in self.static_map.areas:
                 continue
-            if self.memory.last_seen.get(view.id, -1) < horizon or view.id in self.memory.missing:
+            if view.id in self.memory.missing:
                 continue
-            if math.hypot(view.x - self.point[0], view.y - self.point[1]) <= self.voice_range_mm / 2:
+            seen = self.memory.last_seen.get(view.id)
+            if seen is None:
+                continue
+            if seen == self.time and math.hypot(view.x - self.point[0], view.y - self.point[1]) <= self.voice_range_mm / 2:
                 return None
             d = dist.get(view.position)
-            if d is not None and not self.unreachable(view.position) and (best is None or (d, view.position) < best):
-                best = (d, view.position)
-        return None if best is None else best[1]
+            if d is None or self.unreachable(view.position):
+                continue
+            key = (-seen, d, view.position)
+            if best is None or key < best:
+                best = key
+        return None if best is None else best[2]
+
+    def free_space(self, area_id: EntityId):  # noqa: ANN202
+        """The perceived free space of a road for an agent (the movement rule of
+        the simulator's traffic model, applied to what the PF saw): the road shrunk
+        by the agent radius minus the blockades grown by it; None when no blockade
+        with a seen outline is known there."""
+        views = [v for v in self.memory.blockades_on(area_id) if self.memory.blockade_polygon(v.id) is not None]
+        if not views:
+            return None
+        key = tuple((v.id, v.repair_cost, v.x, v.y) for v in views)
+        cached = self._free_cache.get(area_id)
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        import shapely
+
+        polys = [self.memory.blockade_polygon(v.id) for v in views]
+        eroded = self.area_polygon(area_id).buffer(-AGENT_RADIUS_MM, quad_segs=4)
+        grown = shapely.union_all([p.buffer(AGENT_RADIUS_MM, quad_segs=4) for p in polys])
+        parts = [p for p in shapely.get_parts(eroded.difference(grown)) if p.area > 0]
+        self._free_cache[area_id] = (key, parts)
+        return parts
+
+    def first_blocked(
+        self, path: tuple[EntityId, ...], lookahead: int = 3
+    ) -> tuple[int, BlockadeView, tuple[float, float] | None] | None:
+        """Where the next ``lookahead`` steps of ``path`` are blocked by what the PF
+        has seen: (index in path, the blockade to clear, the edge point to cut a
+        lane toward), or None when the way looks open."""
+        from shapely.geometry import LineString, Point
+
+        reach = AGENT_RADIUS_MM + 50.0
+        comps = self.free_space(path[0])
+        comp = None
+        if comps is not None:
+            here = Point(self.point)
+            near = [c for c in comps if c.distance(here) <= reach]
+            if not near:
+                return self._blocker(path, 0, None)
+            comp = min(near, key=lambda c: c.distance(here))
+        for i, (area_id, following) in enumerate(zip(path[:lookahead], path[1 : lookahead + 1])):
+            edge = edge_between(self.static_map, area_id, following)
+            if edge is None:
+                return None
+            line = LineString([edge.start, edge.end])
+            mid = ((edge.start[0] + edge.end[0]) / 2, (edge.start[1] + edge.end[1]) / 2)
+            if comp is not None and comp.distance(line) > reach:
+                return self._blocker(path, i, mid)
+            next_comps = self.free_space(following)
+            if next_comps is None:
+                comp = None
+                continue
+            entering = [c for c in next_comps if c.distance(line) <= reach]
+            if not entering:
+                return self._blocker(path, i + 1, mid)
+            comp = min(entering, key=lambda c: c.distance(Point(mid)))
+        return None
+
+    def _blocker(
+        self, path: tuple[EntityId, ...], index: int, point: tuple[float, float] | None
+    ) -> tuple[int, BlockadeView, tuple[float, float] | None] | None:
+        views = self.memory.blockades_on(path[index])
+        if not views:
+            return None
+        ref = point if point is not None else self.point
+        nearest = min(views, key=lambda v: (self.memory.blockade_distance(v.id, ref), v.id))
+        return index, nearest, point
 
     def announce_blockade(self, view: BlockadeView, *, priority: int = 0) -> None:
+        """Ask for ``view`` to be cleared: spoken now and repeated
+        ``modeled.voice.blockade_repeats`` times while the agent keeps meeting it
+        (each new encounter renews the count; a blockade seen gone is withdrawn)."""
         self.outbox.announce(
             protocol.BlockadeMessage(view.id, view.position, int(view.x), int(view.y), int(view.repair_cost)),
             priority=priority,
             now=self.time,
+            repeats=self.config.blockade_repeats,
         )
 
     def announce_civilian(self, view: HumanView, *, priority: int, repeats: int = 1_000_000) -> None:
@@ -472,3 +593,10 @@ class ModeledAgent:
 def nearest_by_distance(point: tuple[float, float], items: Iterable[tuple[EntityId, float, float]]) -> EntityId | None:
     best = min(((math.hypot(x - point[0], y - point[1]), i) for i, x, y in items), default=None)
     return None if best is None else best[1]
+
+
+def edge_between(static_map: StaticMap, a: EntityId, b: EntityId):  # noqa: ANN202
+    for edge in static_map.areas[a].edges:
+        if edge.neighbour == b:
+            return edge
+    return None

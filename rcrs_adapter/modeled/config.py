@@ -77,13 +77,16 @@ class ModeledConfig:
     #: ``modeled.voice.repeat_cycles``: an unresolved announcement is spoken again
     #: after this many cycles (voice is lossy and only reaches 30 m).
     repeat_cycles: int = 10
+    #: ``modeled.voice.blockade_repeats``: a blockade announcement is spoken this
+    #: many times (every ``repeat_cycles``) after the speaker last met it.
+    blockade_repeats: int = 3
     #: ``modeled.voice.announce_repeats``: how many times a civilian announcement
     #: is spoken at most (every ``repeat_cycles``) once the speaker stops seeing it.
     announce_repeats: int = 12
-    #: ``modeled.reroute_penalty_mm``: after announcing the blockade that stops it,
-    #: an AT or FB prefers routes around that road, as if it were this much longer,
-    #: for ``repeat_cycles`` cycles; 0 waits for the PF instead.
-    reroute_penalty_mm: float = 200000.0
+    #: ``modeled.reroute_penalty_mm``: a road an agent has seen it cannot pass is
+    #: avoided, as if it were this much longer, while it knows blockades there; 0
+    #: keeps the shortest route (and waits for the PF).
+    reroute_penalty_mm: float = 1000000.0
     #: ``modeled.at.follow``: an AT with nothing to carry stays within half the
     #: voice range of the nearest FB it has seen recently.
     at_follow: bool = True
@@ -136,6 +139,7 @@ _KEY_OF_FIELD = {
     "give_up_after": "give_up_after",
     "give_up_cycles": "give_up_cycles",
     "repeat_cycles": "voice.repeat_cycles",
+    "blockade_repeats": "voice.blockade_repeats",
     "announce_repeats": "voice.announce_repeats",
     "reroute_penalty_mm": "reroute_penalty_mm",
     "at_follow": "at.follow",

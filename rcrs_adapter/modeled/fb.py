@@ -42,6 +42,9 @@ class FireBrigade(ModeledAgent):
         ]
 
     def _target(self) -> HumanView | None:
+        """The civilian to dig: the current one while valid; else the nearest known
+        buried civilian whose way in looks open (by what the FB has seen); else the
+        nearest one at all (on the way it speaks what blocks it)."""
         buried = {c.id: c for c in self._buried()}
         if self.target in buried:
             return buried[self.target]
@@ -50,10 +53,14 @@ class FireBrigade(ModeledAgent):
         by_area: dict[EntityId, list[HumanView]] = {}
         for c in buried.values():
             by_area.setdefault(c.position, []).append(c)
-        area = self.router.nearest(self.position, by_area)
-        if area is None:
-            return None
-        return min(by_area[area], key=lambda c: c.id)
+        dist, _ = self.router.tree(self.position)
+        order = sorted((a for a in by_area if a in dist), key=lambda a: (dist[a], a))
+        for area in order:
+            if self.route_open(area):
+                return min(by_area[area], key=lambda c: c.id)
+        if order:
+            return min(by_area[order[0]], key=lambda c: c.id)
+        return None
 
     def _announce_buried(self) -> None:
         """Buried civilians it sees: for the ATs (they come and wait), the other

@@ -28,7 +28,7 @@ import math
 from collections.abc import Sequence
 
 from rcrs_adapter.modeled import protocol
-from rcrs_adapter.modeled.base import AGENT_RADIUS_MM, ModeledAgent
+from rcrs_adapter.modeled.base import AGENT_RADIUS_MM, ModeledAgent, edge_between
 from rcrs_adapter.modeled.template import Candidate, PFTemplate
 from rcrs_adapter.sim.api import BlockadeView, Clear, ClearArea, Command, EntityId, Move, Rest, StaticMap
 
@@ -59,7 +59,6 @@ class PoliceForce(ModeledAgent):
         #: buried civilian there
         self._stood_on: dict[EntityId, int] = {}
         self._learnt: dict[EntityId, int] = {}
-        self._free_cache: dict[EntityId, tuple[tuple, list]] = {}
         #: the blockade the last ClearArea cut toward, with its repair cost then
         self._last_lane: dict[EntityId, int] = {}
 
@@ -197,7 +196,7 @@ class PoliceForce(ModeledAgent):
 
     def _obstacle(self, path: tuple[EntityId, ...], target: BlockadeView | None) -> Command | None:
         """A low-level clear for what blocks the next steps of ``path``, or None."""
-        blocked = self._first_blocked(path)
+        blocked = self.first_blocked(path)
         if blocked is None and self.stuck:  # stuck without seeing why: the nearest one
             blocker = self.blocking_blockade(path)
             blocked = None if blocker is None else (0, blocker, None)
@@ -218,78 +217,12 @@ class PoliceForce(ModeledAgent):
         self._last_lane = {blocker.id: blocker.repair_cost}
         return ClearArea(*edge_point)
 
-    def _free_space(self, area_id: EntityId):  # noqa: ANN202
-        """The perceived free space of a road for an agent (the movement rule of
-        the simulator's traffic model, applied to what the PF saw): the road shrunk
-        by the agent radius minus the blockades grown by it; None when no blockade
-        with a seen outline is known there."""
-        views = [v for v in self.memory.blockades_on(area_id) if self.memory.blockade_polygon(v.id) is not None]
-        if not views:
-            return None
-        key = tuple((v.id, v.repair_cost, v.x, v.y) for v in views)
-        cached = self._free_cache.get(area_id)
-        if cached is not None and cached[0] == key:
-            return cached[1]
-        import shapely
-
-        polys = [self.memory.blockade_polygon(v.id) for v in views]
-        eroded = self.area_polygon(area_id).buffer(-AGENT_RADIUS_MM, quad_segs=4)
-        grown = shapely.union_all([p.buffer(AGENT_RADIUS_MM, quad_segs=4) for p in polys])
-        parts = [p for p in shapely.get_parts(eroded.difference(grown)) if p.area > 0]
-        self._free_cache[area_id] = (key, parts)
-        return parts
-
-    def _first_blocked(
-        self, path: tuple[EntityId, ...], lookahead: int = 3
-    ) -> tuple[int, BlockadeView, tuple[float, float] | None] | None:
-        """Where the next ``lookahead`` steps of ``path`` are blocked by what the PF
-        has seen: (index in path, the blockade to clear, the edge point to cut a
-        lane toward), or None when the way looks open."""
-        from shapely.geometry import LineString, Point
-
-        reach = AGENT_RADIUS_MM + 50.0
-        comps = self._free_space(path[0])
-        comp = None
-        if comps is not None:
-            here = Point(self.point)
-            near = [c for c in comps if c.distance(here) <= reach]
-            if not near:
-                return self._blocker(path, 0, None)
-            comp = min(near, key=lambda c: c.distance(here))
-        for i, (area_id, following) in enumerate(zip(path[:lookahead], path[1 : lookahead + 1])):
-            edge = _edge_between(self.static_map, area_id, following)
-            if edge is None:
-                return None
-            line = LineString([edge.start, edge.end])
-            mid = ((edge.start[0] + edge.end[0]) / 2, (edge.start[1] + edge.end[1]) / 2)
-            if comp is not None and comp.distance(line) > reach:
-                return self._blocker(path, i, mid)
-            next_comps = self._free_space(following)
-            if next_comps is None:
-                comp = None
-                continue
-            entering = [c for c in next_comps if c.distance(line) <= reach]
-            if not entering:
-                return self._blocker(path, i + 1, mid)
-            comp = min(entering, key=lambda c: c.distance(Point(mid)))
-        return None
-
-    def _blocker(
-        self, path: tuple[EntityId, ...], index: int, point: tuple[float, float] | None
-    ) -> tuple[int, BlockadeView, tuple[float, float] | None] | None:
-        views = self.memory.blockades_on(path[index])
-        if not views:
-            return None
-        ref = point if point is not None else self.point
-        nearest = min(views, key=lambda v: (self.memory.blockade_distance(v.id, ref), v.id))
-        return index, nearest, point
-
     def _idle(self) -> Command:
         if self.config.idle == "rest":
             return Rest()
         target = None
         if self.config.idle == "follow":
-            target = self._civilian_target() or self.follow_target(("fire", "ambulance"))
+            target = self._refuge_target() or self._civilian_target() or self.follow_target(("fire", "ambulance"))
         if target is None:
             target = self._explore_target()
         if target is None:
@@ -304,6 +237,16 @@ class PoliceForce(ModeledAgent):
             self.reset_stuck()
             self._set_aside[target] = self.time + self.config.give_up_cycles
         return Move(path)
+
+    def _refuge_target(self) -> EntityId | None:
+        """The nearest road at a refuge's door the PF has not stood on: every rescue
+        ends there, so its blockades become own-road candidates first."""
+        areas = self.static_map.areas
+        doors = {
+            n for r in self.static_map.refuges() for n in areas[r].neighbours
+            if areas[n].kind in ("road", "hydrant") and n not in self._stood_on and not self.unreachable(n)
+        }
+        return self.router.nearest(self.position, doors)
 
     def _civilian_target(self) -> EntityId | None:
         """The nearest road next to a building holding a known buried civilian that
@@ -326,10 +269,3 @@ class PoliceForce(ModeledAgent):
             and not self.unreachable(a.id)
         ]
         return self.router.nearest(self.position, roads)
-
-
-def _edge_between(static_map: StaticMap, a: EntityId, b: EntityId):  # noqa: ANN202
-    for edge in static_map.areas[a].edges:
-        if edge.neighbour == b:
-            return edge
-    return None
