@@ -312,7 +312,11 @@ def to_dot(
             if m.label in order:
                 s, f = times[m.label]
                 lines[0] = f"{order[m.label]}. {head}"
-                lines.insert(2, _html(f"start {fmt_number(s)}  finish {fmt_number(f)}"))
+                when = f"start {fmt_number(s)}  finish {fmt_number(f)}"
+                deadline = structure.window(m.label)[1]
+                if f > deadline + 1e-9:  # expected finish: the duration is uncertain
+                    when += f", after deadline {fmt_number(deadline)}"
+                lines.insert(2, _html(when))
                 attrs.update(penwidth="3", color="#000000")
                 attrs["class"] += " taems-scheduled"
             else:

@@ -83,7 +83,8 @@ def gantt(
     structure : TaskStructure, optional
         The structure scheduled: gives lane order and colours matching
         :func:`~taems.viz.to_dot`, and the windows and deadlines to mark (each bar's
-        effective window as a bracket under it, each task deadline as a dashed line).
+        effective window as a bracket under it, each task deadline as a dashed line,
+        and in red a bar expected to finish after its deadline).
     width : int
         Width of the picture in pixels.
     agent_colors : mapping, optional
@@ -178,7 +179,11 @@ def gantt(
                'text-anchor="end" font-size="11">time</text>')
 
     # task deadlines across all lanes
-    for d, label in sorted(set(deadlines)):
+    by_time: dict[float, list[str]] = {}
+    for d, label in deadlines:
+        by_time.setdefault(d, []).append(label)
+    for d in sorted(by_time):
+        label = ", ".join(by_time[d])  # one line and one caption per distinct deadline
         dx = x(d)
         out.append(f'<line class="taems-deadline" x1="{dx}" y1="{_TOP - 6}" x2="{dx}" y2="{axis_y}" '
                    f'stroke="{_DEADLINE}" stroke-dasharray="5,3"/>')
@@ -201,8 +206,11 @@ def gantt(
             if not math.isinf(dl):
                 out.append(f'<line class="taems-window-deadline" x1="{x(dl)}" y1="{wy - 4}" '
                            f'x2="{x(dl)}" y2="{wy + 3}" stroke="{_DEADLINE}" stroke-width="2"/>')
+        deadline = structure.window(m)[1] if structure is not None and m in structure else math.inf
+        late = f > deadline + 1e-9  # on average: its duration is uncertain
+        stroke = f'stroke="{_DEADLINE}" stroke-width="2.5"' if late else f'stroke="{darker(fill)}"'
         out.append(f'<rect class="taems-bar" x="{x0}" y="{y}" width="{w}" height="{_BAR}" rx="4" '
-                   f'fill="{fill}" stroke="{darker(fill)}"><title>{escape(m)}: '
+                   f'fill="{fill}" {stroke}><title>{escape(m)}: '
                    f'{fmt_number(s)} to {fmt_number(f)}</title></rect>')
         text = _fit(f"{i + 1}. {m}", w, str(i + 1))
         if text:
@@ -210,8 +218,10 @@ def gantt(
                        f'text-anchor="middle">{escape(text)}</text>')
         ky = key_top + _KEY_LINE * (i + 1)
         who = a if a is not None else "no agent"
-        out.append(f'<text class="taems-key" x="{_LEFT}" y="{ky}">{i + 1}. {escape(m)} ({escape(who)}): '
-                   f'{fmt_number(s)} to {fmt_number(f)}</text>')
+        note = f", expected after its deadline {fmt_number(deadline)}" if late else ""
+        colour = f' fill="{_DEADLINE}"' if late else ""
+        out.append(f'<text class="taems-key" x="{_LEFT}" y="{ky}"{colour}>{i + 1}. {escape(m)} ({escape(who)}): '
+                   f'{fmt_number(s)} to {fmt_number(f)}{note}</text>')
     if not methods:
         out.append(f'<text class="taems-key" x="{_LEFT}" y="{key_top + _KEY_LINE}">'
                    "empty schedule: nothing to run</text>")

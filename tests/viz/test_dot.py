@@ -142,3 +142,12 @@ def test_labels_that_need_quoting_are_escaped() -> None:
     dot = to_dot(s)
     assert '"T[1]#x" -> "m.1"' in dot
     assert "agent A&amp;B" in dot
+
+
+def test_a_scheduled_method_expected_past_its_deadline_says_so() -> None:
+    s = taems.load(DOT_DATA / "every_relation.taems")  # b: deadline 30
+    late = Schedule(methods=("b",), agents=("X",), start=(28.0,), finish=(32.0,),
+                    quality=Distribution.point(7), duration=Distribution.point(32),
+                    cost=Distribution.point(0), goodness=0.1)
+    line = next(x for x in to_dot(s, schedule=late).splitlines() if x.strip().startswith('"b" ['))
+    assert "start 28  finish 32, after deadline 30" in line
