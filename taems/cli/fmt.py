@@ -40,29 +40,23 @@ def add_parser(subparsers: "argparse._SubParsersAction[argparse.ArgumentParser]"
 
 
 def run(args: argparse.Namespace) -> int:
+    from taems.grammar.reader import read_text
     from taems.writer import format_text
 
+    if args.in_place and "-" in args.files:
+        print("taems fmt: cannot rewrite standard input in place", file=sys.stderr)
+        return 2
     status = 0
     for name in args.files:
-        if name == "-":
-            if args.in_place:
-                print("taems fmt: cannot rewrite standard input in place", file=sys.stderr)
-                return 2
-            text, label = sys.stdin.read(), "<stdin>"
-        else:
-            try:
-                text = Path(name).read_text(encoding="utf-8")
-            except (OSError, UnicodeDecodeError) as err:
-                print(f"taems fmt: {name}: {getattr(err, 'strerror', None) or err}", file=sys.stderr)
-                status = 1
-                continue
-            label = name
+        text: str | None = None
+        label = "<stdin>" if name == "-" else name
         try:
+            text = sys.stdin.read() if name == "-" else read_text(name)[0]
             with warnings.catch_warnings():
                 # Warnings are `taems check`'s business; fmt reports only what stops it.
                 warnings.simplefilter("ignore", TaemsWarning)
                 formatted = format_text(text, filename=label, lenient=args.lenient)
-        except TaemsError as err:
+        except TaemsError as err:  # unreadable, not UTF-8, or not TAEMS
             sys.stderr.write(render_all(err.diagnostics, text, filename=label))
             status = 1
             continue

@@ -86,9 +86,13 @@ def test_a_file_that_does_not_parse_is_reported_and_exits_1(
     assert messy.read_text() == CANONICAL  # the other file is still formatted
 
 
-def test_a_missing_file_exits_1(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["fmt", str(tmp_path / "nope.taems")]) == 1
-    assert "nope.taems" in capsys.readouterr().err
+def test_a_missing_or_binary_file_exits_1(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    binary = tmp_path / "binary.taems"
+    binary.write_bytes(b"\xff\xfe(spec")
+    assert main(["fmt", str(tmp_path / "nope.taems"), str(binary)]) == 1
+    err = capsys.readouterr().err
+    assert "nope.taems" in err and "cannot read" in err
+    assert f"{binary}:1:1: error: the file is not UTF-8 text" in err
 
 
 def test_a_file_that_reads_but_does_not_validate_is_formatted(
