@@ -78,7 +78,7 @@ def translation_cost(frames_by_agent, entities, config) -> tuple[float, int]:
 
 def bench_game(scenario, agents: str, cycles: int) -> dict:
     from rcrs_adapter.kernel import messages as m
-    from rcrs_adapter.kernel.client import ClientOptions, run_client
+    from rcrs_adapter.kernel.client import ClientOptions, connect_agents, run_agents
     from rcrs_adapter.kernel.framing import encode_frame
     from rcrs_adapter.sim.agents import resolve_agents
     from rcrs_adapter.sim.env import RescueEnv
@@ -110,7 +110,10 @@ def bench_game(scenario, agents: str, cycles: int) -> dict:
     n_agents = len(world.agents)
     start = time.perf_counter()
     with MiniKernel(world, cycles=cycles, start_after_errors=3) as kernel:
-        summary = run_client(timed, ClientOptions(port=kernel.port, timeout=120, seed=1))
+        options = ClientOptions(port=kernel.port, timeout=120, seed=1)
+        sessions = connect_agents(timed, options)
+        connect_s = time.perf_counter() - start
+        summary = run_agents(sessions, options)
         kernel.join(timeout=3600)
     kernel_s = time.perf_counter() - start
     entities, config = world.entities(), world.config()
@@ -122,7 +125,7 @@ def bench_game(scenario, agents: str, cycles: int) -> dict:
         encode_frame(m.encode(command))
     encode_s = time.process_time() - start
     return {
-        "cycles": cycles, "agents": n_agents, "direct_s": direct_s, "kernel_s": kernel_s,
+        "cycles": cycles, "agents": n_agents, "direct_s": direct_s, "kernel_s": kernel_s, "connect_s": connect_s,
         "act_direct_s": direct.act_s, "act_kernel_s": timed.act_s, "sense_frames": count,
         "sense_bytes": sum(len(f) for fs in frames.values() for f in fs),
         "translate_s": decode_s, "commands": len(sent), "encode_s": encode_s, "connect_ok_bytes": len(ok),
@@ -196,8 +199,9 @@ def main() -> None:
           f"StaticMap {static['build_s']:.3f} s (once per kernel: agents share it)")
     big = bench_game(scenario, args.agents, args.big_cycles)
     cycles = big["cycles"]
-    print(f"- {cycles} cycles through the kernel: {big['kernel_s']:.1f} s (directly: {big['direct_s']:.1f} s); "
-          f"agents' act {big['act_kernel_s'] / cycles:.2f} s per cycle")
+    print(f"- {cycles} cycles through the kernel: {big['kernel_s']:.1f} s, of which connecting the "
+          f"{big['agents']} agents (their set-up included) {big['connect_s']:.1f} s (directly: "
+          f"{big['direct_s']:.1f} s, reset included); agents' act {big['act_kernel_s'] / cycles:.2f} s CPU per cycle")
     print(f"- translation of all {big['agents']} agents' KASense: "
           f"{big['translate_s'] / cycles * 1000:.0f} ms per cycle "
           f"({big['sense_bytes'] / big['sense_frames'] / 1000:.1f} kB per frame on average); "
