@@ -16,6 +16,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from rcrs_adapter.cli.render import add_output_arguments, bad_output
+
 __all__ = ["add_parser", "run"]
 
 
@@ -26,18 +28,15 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("--metric", default="score_paper", metavar="NAME",
                         help="a row key or dotted path, e.g. milestones.first_civilian (default: score_paper)")
     parser.add_argument("--title", help="the figure's title")
-    parser.add_argument("--dpi", type=int, default=130, help="resolution of a png (default 130)")
-    parser.add_argument("-o", "--out", required=True, metavar="FILE", help="the figure to write (.png, .svg, .pdf)")
+    add_output_arguments(parser, dpi=130)
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from rcrs_adapter.cli.render import FORMATS
     from rcrs_adapter.viz.plots import PlotError, read_rows, save_metric_plot
 
     out = Path(args.out)
-    if out.suffix.lower() not in FORMATS:
-        print(f"rcrs plot: error: -o {out}: the name must end in {', '.join(FORMATS)}", file=sys.stderr)
+    if bad_output("plot", out):
         return 2
     try:
         save_metric_plot(read_rows(args.rows), out, args.metric, dpi=args.dpi, title=args.title)

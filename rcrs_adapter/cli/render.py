@@ -21,9 +21,23 @@ from typing import Any
 
 from rcrs_adapter.cli.info import add_scenario_arguments, scenario_from_args
 
-__all__ = ["add_parser", "run", "FORMATS"]
+__all__ = ["add_parser", "add_output_arguments", "bad_output", "run", "FORMATS"]
 
 FORMATS = (".png", ".svg", ".pdf")
+
+
+def add_output_arguments(parser: argparse.ArgumentParser, *, dpi: int) -> None:
+    """``--dpi`` and ``-o FILE`` (png, svg or pdf), shared with ``rcrs plot``."""
+    parser.add_argument("--dpi", type=int, default=dpi, help=f"resolution of a png (default {dpi})")
+    parser.add_argument("-o", "--out", required=True, metavar="FILE", help="the picture to write (.png, .svg, .pdf)")
+
+
+def bad_output(command: str, out: Path) -> bool:
+    """True (after one line on stderr) when ``out`` is not a .png, .svg or .pdf name."""
+    if out.suffix.lower() in FORMATS:
+        return False
+    print(f"rcrs {command}: error: -o {out}: the name must end in {', '.join(FORMATS)}", file=sys.stderr)
+    return True
 
 
 def add_parser(subparsers: Any) -> None:
@@ -35,8 +49,7 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("--log", metavar="FILE", help="a run log (rcrs run --log) to take the state from")
     parser.add_argument("--agents", default="default", metavar="SET",
                         help="agents to run to --cycle when there is no log (default: default)")
-    parser.add_argument("--dpi", type=int, default=150, help="resolution of a png (default 150)")
-    parser.add_argument("-o", "--out", required=True, metavar="FILE", help="the picture to write (.png, .svg, .pdf)")
+    add_output_arguments(parser, dpi=150)
     parser.set_defaults(func=run)
 
 
@@ -46,8 +59,7 @@ def run(args: argparse.Namespace) -> int:
     from rcrs_adapter.viz.scene import read_run_log, scene_after_collapse, scene_from_log
 
     out = Path(args.out)
-    if out.suffix.lower() not in FORMATS:
-        print(f"rcrs render: error: -o {out}: the name must end in {', '.join(FORMATS)}", file=sys.stderr)
+    if bad_output("render", out):
         return 2
     if args.cycle is not None and args.cycle < 0:
         print("rcrs render: error: --cycle must be 0 or more", file=sys.stderr)

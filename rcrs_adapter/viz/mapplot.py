@@ -16,7 +16,7 @@ from typing import Any
 
 from rcrs_adapter.viz.scene import Scene
 
-__all__ = ["STYLE", "draw_scene", "scene_figure", "save_scene", "scale_bar_length_m"]
+__all__ = ["STYLE", "draw_scene", "scene_figure", "save_scene", "save_figure", "scale_bar_length_m"]
 
 #: Colours and markers, shared with the replay viewer so both read the same.
 STYLE: dict[str, Any] = {
@@ -181,12 +181,16 @@ def save_scene(scene: Scene, out: str | PathLike[str], *, dpi: int = 150) -> Pat
     ...     path.read_text()[:5]
     '<?xml'
     """
-    out = Path(out)
-    fig = scene_figure(scene)
-    # svg: a fixed hash salt and no date, so the same scene writes the same bytes
-    metadata = {"Date": None} if out.suffix.lower() in (".svg", ".pdf") else {"Software": None}
+    return save_figure(scene_figure(scene), out, dpi=dpi)
+
+
+def save_figure(fig: Any, out: str | PathLike[str], *, dpi: int = 150) -> Path:
+    """Save a matplotlib Figure by suffix with no date or software stamp and a
+    fixed SVG hash salt, so the same figure writes the same bytes."""
     import matplotlib
 
+    out = Path(out)
+    metadata = {"Date": None} if out.suffix.lower() in (".svg", ".pdf") else {"Software": None}
     with matplotlib.rc_context({"svg.hashsalt": "rcrs"}):
         fig.savefig(out, dpi=dpi, metadata=metadata)
     return out

@@ -185,10 +185,6 @@ def save_metric_plot(rows: Iterable[Mapping[str, Any]], out: str | PathLike[str]
     ...     save_metric_plot(rows, pathlib.Path(tmp) / "fig.png").stat().st_size > 1000
     True
     """
-    out = Path(out)
-    metadata = {"Date": None} if out.suffix.lower() in (".svg", ".pdf") else {"Software": None}
-    import matplotlib
+    from rcrs_adapter.viz.mapplot import save_figure
 
-    with matplotlib.rc_context({"svg.hashsalt": "rcrs"}):
-        metric_figure(rows, metric, title=title).savefig(out, dpi=dpi, metadata=metadata)
-    return out
+    return save_figure(metric_figure(rows, metric, title=title), out, dpi=dpi)

@@ -248,8 +248,9 @@
         }
         const target = targetOf(frame, id);
         const row = target != null ? blockades.get(target) : null;
-        if (row) {
-          const [cx, cy] = centroid(row);
+        const area = row ? null : (frame.cmd[id] || []).find((c) => c.type === "ClearArea");
+        if (row || area) {
+          const [cx, cy] = row ? centroid(row) : [area.x, area.y];
           ctx.strokeStyle = COLOURS.target;
           ctx.lineWidth = 2;
           ctx.setLineDash([6, 4]);

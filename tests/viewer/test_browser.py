@@ -3,7 +3,6 @@ a cycle, check what is drawn against the run, click an agent, play it."""
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import pytest
 
@@ -41,6 +40,23 @@ def traced_cycle(data) -> tuple[int, int, dict]:
     raise AssertionError("no police decision in the run")
 
 
+def expected_targets(frame, police, live) -> int:
+    """Police forces with a target line: the scheduler's chosen blockade (else the
+    one being cleared) while it still lies on the map, else a ClearArea point."""
+    if frame is None:
+        return 0
+    count = 0
+    for agent in police:
+        commands = frame["cmd"].get(str(agent), [])
+        trace = frame.get("tr", {}).get(str(agent))
+        if trace and trace.get("chosen") and trace["chosen"].get("blockade") is not None:
+            target = trace["chosen"]["blockade"]
+        else:
+            target = next((c["target"] for c in commands if c["type"] == "Clear"), None)
+        count += target in live or any(c["type"] == "ClearArea" for c in commands)
+    return count
+
+
 def no_script_errors(driver) -> None:
     assert js(driver, "return window.replay.errors") == []
     severe = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
@@ -64,12 +80,29 @@ def test_what_is_drawn_at_a_cycle(page, recorded_run, cycle: int) -> None:
     police = [h for h, k in zip(data["humans"]["ids"], data["humans"]["kind"]) if k == "police"]
     moves = [c for p in police for c in (frame["cmd"].get(str(p), []) if frame else []) if c["type"] == "Move"]
     assert drawn["paths"] == sum(1 for m in moves if m["path"])
+    assert drawn["targets"] == expected_targets(frame, police, recorded_run.blockades[cycle])
     state = js(driver, "return window.replay.state()")
     assert state["t"] == cycle and state["blockades"] == drawn["blockades"]
     for h in state["humans"]:
         position, x, y, hp, buriedness = humans[h["id"]]
         assert (h["position"], h["hp"], h["buriedness"]) == (position, hp, buriedness)
         assert abs(h["x"] - x) <= 0.6 and abs(h["y"] - y) <= 0.6
+    no_script_errors(driver)
+
+
+def test_a_moving_police_force_draws_its_path(page) -> None:
+    driver, data = page
+    police = [str(h) for h, k in zip(data["humans"]["ids"], data["humans"]["kind"]) if k == "police"]
+    moving = [f["t"] for f in data["frames"]
+              if any(c["type"] == "Move" and c["path"] for p in police for c in f["cmd"].get(p, []))]
+    assert moving, "the police force never moved"
+    for cycle in moving[:3]:
+        drawn = js(driver, "window.replay.seek(arguments[0]); return window.replay.render()", cycle)
+        assert drawn["paths"] >= 1
+    js(driver, "document.getElementById('opt-paths').click()")
+    assert js(driver, "return window.replay.render()")["paths"] == 0  # the toggle hides them
+    js(driver, "document.getElementById('opt-paths').click()")
+    assert js(driver, "return window.replay.render()")["paths"] >= 1
     no_script_errors(driver)
 
 
