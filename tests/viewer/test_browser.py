@@ -178,6 +178,29 @@ def test_controls_step_scrub_and_play(page) -> None:
     no_script_errors(driver)
 
 
+def test_wheel_zooms_and_fit_restores(page) -> None:
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.actions.wheel_input import ScrollOrigin
+    from selenium.webdriver.common.by import By
+
+    driver, data = page
+    a, b = [h for h, k in zip(data["humans"]["ids"], data["humans"]["kind"]) if k != "civilian"][:2]
+    js(driver, "window.replay.seek(1); window.replay.render()")
+
+    def spread() -> float:
+        (ax, ay), (bx, by) = (js(driver, "return window.replay.screenOf(arguments[0])", h) for h in (a, b))
+        return ((ax - bx) ** 2 + (ay - by) ** 2) ** 0.5
+
+    before = spread()
+    canvas = driver.find_element(By.ID, "map")
+    ActionChains(driver).scroll_from_origin(ScrollOrigin.from_element(canvas), 0, -300).perform()
+    zoomed = spread()
+    assert zoomed > 1.3 * before
+    driver.find_element(By.ID, "btn-fit").click()
+    assert abs(spread() - before) < 1e-6
+    no_script_errors(driver)
+
+
 def test_playing_to_the_end_stops(page) -> None:
     from selenium.webdriver.support.ui import WebDriverWait
 

@@ -12,7 +12,7 @@ from rcrs_adapter.sim.scenario import load_scenario
 from rcrs_adapter.viz.mapplot import save_scene, scale_bar_length_m
 from rcrs_adapter.viz.scene import read_run_log, scene_after_collapse, scene_from_log
 from tests.conftest import RCRS_MAPS
-from tests.viewer.conftest import SCENARIO
+from tests.viewer.conftest import CYCLES, SCENARIO
 
 SVG = "{http://www.w3.org/2000/svg}"
 
@@ -97,6 +97,9 @@ def test_render_errors(recorded_run, tmp_path: Path, capsys: pytest.CaptureFixtu
     assert main(["render", str(SCENARIO), "--log", str(recorded_run.log_path), "--seed", "99",
                  "-o", str(tmp_path / "m.png")]) == 1
     assert "differs from the log's seed" in capsys.readouterr().err
+    assert main(["render", str(SCENARIO), "--log", str(recorded_run.log_path), "--cycle", "999",
+                 "-o", str(tmp_path / "m.png")]) == 1
+    assert f"no cycle 999 (the log holds 0..{CYCLES})" in capsys.readouterr().err
     assert main(["render", str(tmp_path / "nowhere"), "-o", str(tmp_path / "m.png")]) == 1
     assert capsys.readouterr().err.startswith("rcrs render: error: ")
     with pytest.raises(SystemExit) as exit_:

@@ -94,3 +94,18 @@ def test_cli_errors(recorded_run, tmp_path: Path, monkeypatch: pytest.MonkeyPatc
     with pytest.raises(SystemExit) as exit_:
         main(["replay", str(log)])
     assert exit_.value.code == 2
+
+
+def test_the_viewer_assets_are_package_data() -> None:
+    """replay.html and replay.js must ship in the wheel: every file of the viz
+    package that is not Python matches one of pyproject's package-data globs."""
+    import tomllib
+
+    from tests.conftest import ROOT
+
+    package = ROOT / "rcrs_adapter"
+    patterns = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["package-data"]
+    shipped = {p for pattern in patterns["rcrs_adapter"] for p in package.glob(pattern)}
+    assets = [p for p in (package / "viz").iterdir() if p.is_file() and p.suffix not in (".py", ".pyc")]
+    assert {p.name for p in assets} >= {"replay.html", "replay.js"}
+    assert [p.name for p in assets if p not in shipped] == []
