@@ -249,11 +249,17 @@ class StaticArea:
 @dataclass(frozen=True)
 class StaticMap:
     """Everything an agent knows at the start: areas, the platoon agents (id -> kind),
-    and the configuration it is allowed to see (think time, comms, clear, perception)."""
+    and the configuration it is allowed to see (think time, comms, clear, perception).
+
+    ``agent_positions`` gives each platoon agent's start ``(area, x, y)``: RCRS's
+    ``StandardAgentRegistrar`` hands every agent all rescue agents with their
+    position, x and y at connect time (their HP, damage and buriedness stay
+    unknown). It is empty where the source of the map does not know them."""
 
     areas: Mapping[EntityId, StaticArea]
     agents: Mapping[EntityId, str]
     config: Mapping[str, str] = field(default_factory=dict)
+    agent_positions: Mapping[EntityId, tuple[EntityId, float, float]] = field(default_factory=dict)
 
     def refuges(self) -> tuple[EntityId, ...]:
         return tuple(sorted(a.id for a in self.areas.values() if a.kind == "refuge"))

@@ -353,12 +353,14 @@ class World:
 
     def static_map(self, config: Mapping[str, str] | None = None) -> StaticMap:
         """What agents know at connect time: every area's geometry, the platoon
-        agents, and the configuration (``config`` if given, else the world's as
-        strings)."""
+        agents with their positions (area, x, y), and the configuration (``config``
+        if given, else the world's as strings)."""
         if config is None:
             config = dict(self.config.as_strings()) if self.config is not None else {}
+        platoon = sorted((h for h in self.humans.values() if h.kind != "civilian"), key=lambda h: h.id)
         return StaticMap(
             areas={a.id: a.to_static() for a in self.areas.values()},
-            agents={h.id: h.kind for h in self.humans.values() if h.kind != "civilian"},
+            agents={h.id: h.kind for h in platoon},
             config=config,
+            agent_positions={h.id: (h.position, float(h.x), float(h.y)) for h in platoon},
         )

@@ -42,3 +42,20 @@ def test_messages_change_only_what_they_carry():
     blockade = world.learn_blockade(950, 12, repair_cost=40)
     assert blockade.apexes == () and blockade.repair_cost == 40
     assert world.blockades_on(12) == []  # a road's list changes only when the road is seen
+
+
+def test_agents_start_knowing_every_rescue_agent_where_it_stands():
+    # RCRS's StandardAgentRegistrar: all rescue agents with position, x and y at
+    # connect time; HP, damage and buriedness stay undefined (-1)
+    from dataclasses import replace
+
+    static = grid_map(CELLS, [(11, 12), (11, 21)], {1: "police", 2: "fire"})
+    static = replace(static, agent_positions={2: (12, 31000.0, 4000.0), 1: (11, 5000.0, 5000.0)})
+    world = WorldModel(static)
+    fire = world.humans[2]
+    assert (fire.kind, fire.position, fire.x, fire.y) == ("fire", 12, 31000.0, 4000.0)
+    assert (fire.hp, fire.damage, fire.buriedness) == (-1, -1, -1)
+    assert [h.id for h in world.humans_of_kind("fire")] == [2] and 2 not in world.last_seen
+    # a report over the radio then fills in what it carries
+    told = world.learn_human(2, "fire", hp=8000)
+    assert (told.position, told.x, told.hp) == (12, 31000.0, 8000)

@@ -63,12 +63,13 @@ def test_world_blockade_bookkeeping_and_ids() -> None:
 def test_static_map_holds_geometry_and_platoon_agents() -> None:
     world = World(
         {1: square(1, 0, 0, 10), 2: square(2, 10, 0, 10, kind="refuge")},
-        {7: Human(7, "civilian", 2, 0, 0), 8: Human(8, "fire", 1, 0, 0)},
+        {7: Human(7, "civilian", 2, 0, 0), 8: Human(8, "fire", 1, 2500, 7000)},
         config=Config({"clear.repair.rate": 20}),
     )
     static = world.static_map()
     assert isinstance(static, StaticMap)
     assert static.agents == {8: "fire"}  # civilians are unknown at start
+    assert static.agent_positions == {8: (1, 2500.0, 7000.0)}  # rescue agents with where they stand
     assert static.refuges() == (2,)
     assert static.config["clear.repair.rate"] == "20"
     assert static.config["perception.los.max-distance"] == "30000"

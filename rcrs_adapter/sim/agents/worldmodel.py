@@ -86,6 +86,13 @@ class WorldModel:
         self.last_seen: dict[EntityId, int] = {}
         self._by_kind: dict[str, set[EntityId]] = {}
         self._sorted_kind: dict[str, tuple[EntityId, ...]] = {}
+        # RCRS gives every agent at connect time all rescue agents with position, x
+        # and y (HP, damage and buriedness undefined: -1 here)
+        for agent_id, (area, x, y) in sorted(static_map.agent_positions.items()):
+            kind = static_map.agents.get(agent_id)
+            if kind is not None:
+                self.humans[agent_id] = HumanView(agent_id, kind, area, x, y, -1, -1, -1)
+                self._add_kind(kind, agent_id)
 
     # --- merging ----------------------------------------------------------------------
     def update(self, observation: Observation) -> None:
