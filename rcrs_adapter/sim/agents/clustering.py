@@ -40,6 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rcrs_adapter.sim.agents.pathfinding import per_map
 from rcrs_adapter.sim.api import EntityId, StaticMap
 
 __all__ = ["Clustering", "kmeans", "CLUSTERED_KINDS", "AGENT_ORDER"]
@@ -81,38 +82,57 @@ def _java_int32(values: np.ndarray) -> np.ndarray:
     return ((values + 2**31) % 2**32) - 2**31
 
 
-def _nearest_centre(x: np.ndarray, y: np.ndarray, cx: np.ndarray, cy: np.ndarray) -> np.ndarray:
-    """For each point, the index of the nearest centre, ties to the last one (ADF's
-    ``first < second ? first : second`` fold). Squared distances order the same as
-    Java's ``Math.hypot``; with integer coordinates below 2**26 every term here is an
-    exact float, so ties stay ties."""
+def _nearest_centre(points: np.ndarray, cx: np.ndarray, cy: np.ndarray) -> np.ndarray:
+    """For each point (rows ``x, y, 1`` of ``points``), the index of the nearest
+    centre, ties to the last one (ADF's ``first < second ? first : second`` fold).
+    Squared distances order the same as Java's ``Math.hypot``; with integer
+    coordinates below 2**26 every term and every partial sum here is an exact
+    float, so ties stay ties (whatever order the matrix product sums in)."""
     cx, cy = cx[::-1].astype(float), cy[::-1].astype(float)
-    xf, yf = x.astype(float), y.astype(float)
-    d = np.outer(xf, -2.0 * cx)
-    d += np.outer(yf, -2.0 * cy)
-    d += cx * cx + cy * cy  # the points' own |p|^2 is the same for every centre
+    # |p|^2 - 2 p.c + |c|^2 without the |p|^2, the same for every centre
+    d = points @ np.stack((-2.0 * cx, -2.0 * cy, cx * cx + cy * cy))
     return len(cx) - 1 - np.argmin(d, axis=1)
+
+
+@dataclass(frozen=True)
+class _Inputs:
+    """What every agent's k-means reads from the map (the same for all of them)."""
+
+    ids: tuple[EntityId, ...]
+    x: np.ndarray
+    y: np.ndarray
+    points: np.ndarray
+    agents_of: dict[str, list[EntityId]]
+
+
+def _inputs(static_map: StaticMap) -> _Inputs:
+    ids = tuple(sorted(a.id for a in static_map.areas.values() if a.kind in CLUSTERED_KINDS))
+    areas = static_map.areas
+    # worldInfo.getLocation() of an area: its x, y as Java ints
+    x = np.array([int(areas[i].x) for i in ids], dtype=np.int64)
+    y = np.array([int(areas[i].y) for i in ids], dtype=np.int64)
+    points = np.stack((x.astype(float), y.astype(float), np.ones(len(ids))), axis=1)
+    agents_of = {k: sorted(a for a, ak in static_map.agents.items() if ak == k) for k in AGENT_ORDER}
+    for array in (x, y, points):
+        array.flags.writeable = False
+    return _Inputs(ids, x, y, points, agents_of)
 
 
 def kmeans(static_map: StaticMap, kind: str, seed: int, rounds: int = ROUNDS) -> Clustering:
     """The clustering an agent of ``kind`` ("police", "fire", "ambulance") computes
     with ``seed``: one cluster per agent of its kind (at least one)."""
-    ids = sorted(a.id for a in static_map.areas.values() if a.kind in CLUSTERED_KINDS)
-    agents_of = {k: sorted(a for a, ak in static_map.agents.items() if ak == k) for k in AGENT_ORDER}
+    inputs = per_map(static_map, "kmeans-inputs", _inputs)
+    ids, x, y, points, agents_of = inputs.ids, inputs.x, inputs.y, inputs.points, inputs.agents_of
     k = max(1, len(agents_of.get(kind, ())))
     if not ids:
         return Clustering((), tuple(frozenset() for _ in range(k)))
     k = min(k, len(ids))
-    areas = static_map.areas
-    # worldInfo.getLocation() of an area: its x, y as Java ints
-    x = np.array([int(areas[i].x) for i in ids], dtype=np.int64)
-    y = np.array([int(areas[i].y) for i in ids], dtype=np.int64)
     n = len(ids)
     order = -np.arange(n)  # ties between members go to the later one
     rng = np.random.default_rng(seed)
     centre_index = rng.choice(n, size=k, replace=False)
     for _ in range(rounds):
-        label = _nearest_centre(x, y, x[centre_index], y[centre_index])
+        label = _nearest_centre(points, x[centre_index], y[centre_index])
         counts = np.bincount(label, minlength=k)
         sum_x = _java_int32(_int_sums(x, label, k))
         sum_y = _java_int32(_int_sums(y, label, k))
@@ -129,7 +149,7 @@ def kmeans(static_map: StaticMap, kind: str, seed: int, rounds: int = ROUNDS) ->
         if np.array_equal(new_index, centre_index):
             break  # a fixed point: the remaining rounds would change nothing
         centre_index = new_index
-    label = _nearest_centre(x, y, x[centre_index], y[centre_index])
+    label = _nearest_centre(points, x[centre_index], y[centre_index])
     members: list[set[EntityId]] = [set() for _ in range(k)]
     for area_id, c in zip(ids, label.tolist()):
         members[c].add(area_id)
@@ -139,9 +159,8 @@ def kmeans(static_map: StaticMap, kind: str, seed: int, rounds: int = ROUNDS) ->
 
 
 def _int_sums(values: np.ndarray, label: np.ndarray, k: int) -> np.ndarray:
-    sums = np.zeros(k, dtype=np.int64)
-    np.add.at(sums, label, values)
-    return sums
+    """Per-cluster sums of integer coordinates (exact: the float sums stay below 2**53)."""
+    return np.bincount(label, weights=values, minlength=k).astype(np.int64)
 
 
 def _deal(agents: Sequence[EntityId], members: list[set[EntityId]]) -> None:
