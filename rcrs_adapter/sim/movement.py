@@ -102,6 +102,7 @@ class FreeSpace:
         self._lines: dict[tuple[EntityId, EntityId], LineString] = {}
         self._eroded: dict[tuple[EntityId, float], Polygon] = {}
         self._cache: dict[tuple[EntityId, float], tuple[tuple, list[Polygon], dict]] = {}
+        self._debris: dict[EntityId, tuple[tuple, Any]] = {}
 
     def line(self, area_id: EntityId, neighbour: EntityId) -> LineString:
         """The shared edge between two adjacent areas as a (cached) line."""
@@ -136,6 +137,19 @@ class FreeSpace:
         parts = [p for p in shapely.get_parts(free) if isinstance(p, Polygon) and p.area > 0]
         self._cache[(area_id, radius)] = (key, parts, {})
         return parts
+
+    def debris(self, area_id: EntityId) -> Any:
+        """The union of the blockade polygons of ``area_id`` (None without any),
+        recomputed only when they change."""
+        area = self.world.areas[area_id]
+        if not area.blockades:
+            return None
+        key = self._key(area)
+        cached = self._debris.get(area_id)
+        if cached is None or cached[0] != key:
+            polygons = [self.world.blockades[b].polygon for b in area.blockades]
+            cached = self._debris[area_id] = (key, shapely.union_all(np.array(polygons, dtype=object)))
+        return cached[1]
 
     def touches(self, area_id: EntityId, radius: float, component: Polygon, neighbour: EntityId) -> bool:
         """Whether ``component`` (one of ``components(area_id, radius)``) reaches the
@@ -227,6 +241,32 @@ def _touches(component: Polygon, line: LineString, radius: float) -> bool:
     return component.distance(line) <= radius + _TOLERANCE_MM
 
 
+def _sight(debris: Any, start: tuple[float, float], target: tuple[float, float],
+           radius: float) -> tuple[float, float]:
+    """Where a mover walking straight from ``start`` toward ``target`` stops: at
+    ``target`` when the segment meets no blockade of ``debris`` (the blockades of
+    its area), else a radius before the first blockade outline it meets (traffic3:
+    the pull toward the waypoint against the outline, a wall)."""
+    segment = LineString([start, target])
+    length = segment.length
+    if length == 0.0 or debris is None:
+        return target
+    hit = segment.intersection(debris)
+    if hit.is_empty:
+        return target
+    first = min(segment.project(shapely.points(p)) for p in shapely.get_coordinates(hit))
+    point = segment.interpolate(max(0.0, first - radius))
+    return (float(point.x), float(point.y))
+
+
+def _goal_clear(world: World, area_id: EntityId, goal: tuple[float, float], radius: float) -> bool:
+    """traffic3's ``isOriginalPathOk`` for a goal point: not inside a blockade and at
+    least half the agent's radius from every blockade outline of the area."""
+    point = shapely.points(goal)
+    blockades = world.blockades
+    return all(blockades[b].polygon.distance(point) >= radius / 2 for b in world.areas[area_id].blockades)
+
+
 class _Walker:
     def __init__(self, human: Human, budget: float) -> None:
         self.pos = (human.x, human.y)
@@ -274,11 +314,28 @@ def _walk(world: World, free: FreeSpace, human: Human, path: tuple[EntityId, ...
         if comp is not None:
             walker.pos = _nearest_in(comp, walker.pos)
 
-    for previous, following in zip(path, path[1:]):
+    for leg, (previous, following) in enumerate(zip(path, path[1:])):
         midpoint = free.edge_between[(previous, following)].midpoint
         if comp is not None and not free.touches(previous, radius, comp, following):
             stop_toward(midpoint)
             return area_id, walker.pos, walker.history, walker.travelled
+        if leg == 0 and comp is not None and _goal_clear(world, previous, midpoint, radius):
+            # traffic3 heads straight for the exit (or through the area's centre when
+            # that has the line of sight); it plans a way around blockades only when
+            # the exit point itself is blocked
+            debris = free.debris(previous)
+            reached = _sight(debris, walker.pos, midpoint, radius)
+            if reached != midpoint:
+                centre = (world.areas[previous].x, world.areas[previous].y)
+                ahead = ((centre[0] - walker.pos[0]) * (midpoint[0] - walker.pos[0])
+                         + (centre[1] - walker.pos[1]) * (midpoint[1] - walker.pos[1]))
+                if (ahead >= 0 and _sight(debris, walker.pos, centre, radius) == centre
+                        and _sight(debris, centre, midpoint, radius) == midpoint):
+                    if not walker.walk(centre):
+                        return area_id, walker.pos, walker.history, walker.travelled
+                else:
+                    walker.walk(reached)
+                    return area_id, walker.pos, walker.history, walker.travelled
         next_comps = free.components(following, radius)
         next_comp = None
         if next_comps is not None:
@@ -304,9 +361,10 @@ def _walk(world: World, free: FreeSpace, human: Human, path: tuple[EntityId, ...
     else:
         target = (last.x, last.y)
     if comp is not None:
-        target = _nearest_in(comp, target)
-    if not walker.walk(target) and comp is not None:
-        walker.pos = _nearest_in(comp, walker.pos)
+        # the end point has no checks in traffic3: straight toward it, up to the
+        # first blockade in the way
+        target = _sight(free.debris(area_id), walker.pos, target, radius)
+    walker.walk(target)
     return area_id, walker.pos, walker.history, walker.travelled
 
 

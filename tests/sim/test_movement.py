@@ -160,3 +160,36 @@ def test_a_road_with_no_free_space_at_all_holds_the_mover_without_error():
     assert out.moved == [PF] and not out.rejected
     assert (human.position, human.x, human.y) == (1, 10000, 3000)
     assert human.travel_distance == 0
+
+
+def test_a_blockade_between_the_agent_and_its_exit_stops_it_even_with_a_way_around():
+    # traffic3 pulls the agent straight toward the exit's midpoint; with that point
+    # clear it plans no way around the blockade in front (the 2 m gap at the top)
+    world = strip_world(3, humans=[(PF, "police", 1)])
+    place(world, PF, 3000, 3000)
+    add_box(world, 900, 1, 9000, 0, 10000, 4000)
+    move(world, PF, Move((1, 2, 3)))
+    human = world.humans[PF]
+    assert human.position == 1
+    assert (human.x, human.y) == pytest.approx((9000 - 500, 3000), abs=1)
+
+
+def test_an_exit_point_inside_debris_makes_the_agent_go_around_it():
+    # traffic3's isOriginalPathOk fails on a blocked exit point: it plans a way
+    # through the open part of the road (here the 2.5 m at the top of the edge)
+    world = strip_world(3, humans=[(PF, "police", 1)])
+    place(world, PF, 3000, 3000)
+    add_box(world, 900, 1, 19000, 0, 20000, 3500)
+    move(world, PF, Move((1, 2)))
+    assert world.humans[PF].position == 2
+
+
+def test_the_end_point_is_walked_to_in_a_straight_line():
+    world = strip_world(2, humans=[(PF, "police", 1)])
+    place(world, PF, 3000, 3000)
+    add_box(world, 900, 1, 9000, 0, 10000, 4000)
+    move(world, PF, Move((1,), 18000, 3000))
+    assert (world.humans[PF].x, world.humans[PF].y) == pytest.approx((8500, 3000), abs=1)
+    place(world, PF, 3000, 5000)  # along the open top the same point is reached
+    move(world, PF, Move((1,), 18000, 5000))
+    assert (world.humans[PF].x, world.humans[PF].y) == pytest.approx((18000, 5000), abs=1)
