@@ -8,17 +8,25 @@ of the shared edges, then to (x, y) (or the last area's centre), at most its
 N(0.2, 0.002) mm/ms, over a 60 s cycle: about 42 m and 12 m); the rest of the path
 is dropped, as in RCRS (agents re-send a move every cycle).
 
-Blockades are walls. On a road with blockades the free space is the road polygon
-shrunk by the mover's radius (500 mm, civilians 200 mm) minus every blockade grown
-by that radius; a mover gets through the road only when one piece of that free
-space reaches both its entry and its exit edge (or its start point and its
-destination). Where it cannot get through, it walks as near as that piece lets it
-to where it wanted to go, and stops. A mover that starts the cycle inside a
-blockade polygon cannot move that cycle (frozen), as in traffic3.
+Blockades are walls. In its own area the mover heads straight for the midpoint of
+its exit edge (through the area's centre when that sees both ends and the straight
+line does not), and in the last area straight for its end point; the first
+blockade outline on the line stops it a radius short of it: traffic3 pulls an
+agent toward its waypoint and plans no way around debris in between. Only when the
+exit point itself lies inside or within 250 mm of debris (traffic3's
+``isOriginalPathOk`` fails and it plans a detour), and on the roads the path passes
+through, the mover goes around: there the free space is the road polygon shrunk by
+the mover's radius (500 mm, civilians 200 mm) minus every blockade grown by that
+radius, and a mover gets through the road only when one piece of it reaches both
+its entry and its exit edge. Where it cannot get through, it walks as near as that
+piece lets it to where it wanted to go, and stops. A mover that starts the cycle
+inside a blockade polygon cannot move that cycle (frozen), as in traffic3.
 
 Differences from traffic3 (documented in docs/simulator.md): no social forces and
-no collisions between humans; inside a free piece the mover walks straight lines
-(the length of a detour around an obstacle is not counted).
+no collisions between humans; outlines stop the mover outright (no sliding along
+them); detours follow the free space instead of traffic3's graph of open lines, and
+inside a free piece the mover walks straight lines (the length of a detour around
+an obstacle is not counted).
 """
 
 from __future__ import annotations
