@@ -350,6 +350,13 @@
     cctx.beginPath();
     SCORES.forEach((s, k) => (k ? cctx.lineTo(X(k + 1), Y(s)) : cctx.moveTo(X(1), Y(s))));
     cctx.stroke();
+    // milestones reached: short green ticks on the time axis
+    cctx.strokeStyle = "#2ca02c";
+    cctx.lineWidth = 2;
+    cctx.beginPath();
+    FRAMES.forEach((f, k) => { if (f.ms.length) { cctx.moveTo(X(k + 1), h - padB); cctx.lineTo(X(k + 1), h - padB - 8); } });
+    cctx.stroke();
+    cctx.lineWidth = 1.5;
     cctx.strokeStyle = "#e67e22";
     cctx.beginPath();
     cctx.moveTo(X(state.t), 2);
@@ -486,6 +493,23 @@
   // pan by dragging, zoom with the wheel; a click without a drag selects
   let drag = null;
   canvas.addEventListener("mousedown", (e) => { drag = { x: e.clientX, y: e.clientY, moved: false }; });
+  // hover: a tooltip with the human's HP and burial
+  const tip = document.createElement("div");
+  tip.id = "tooltip";
+  document.getElementById("stage").appendChild(tip);
+  canvas.addEventListener("mousemove", (e) => {
+    if (drag && drag.moved) { tip.style.display = "none"; return; }
+    const r = canvas.getBoundingClientRect();
+    const id = pick(e.clientX - r.left, e.clientY - r.top);
+    if (id === null) { tip.style.display = "none"; return; }
+    const h = human(state.t, HINDEX.get(id));
+    tip.textContent = `${h.kind} ${id}: HP ${h.hp}` + (h.buriedness > 0 ? `, buried ${h.buriedness}` : "") +
+      (h.hp <= 0 ? " (dead)" : "");
+    tip.style.left = `${e.clientX - r.left + 12}px`;
+    tip.style.top = `${e.clientY - r.top + 12}px`;
+    tip.style.display = "block";
+  });
+  canvas.addEventListener("mouseleave", () => { tip.style.display = "none"; });
   window.addEventListener("mousemove", (e) => {
     if (!drag) return;
     const dx = e.clientX - drag.x, dy = e.clientY - drag.y;

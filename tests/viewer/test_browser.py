@@ -131,6 +131,8 @@ def test_clicking_the_police_force_shows_its_schedule(page) -> None:
     ActionChains(driver).move_to_element_with_offset(canvas, int(x - size["width"] / 2),
                                                      int(y - size["height"] / 2)).click().perform()
     assert js(driver, "return window.replay.state().selected") == agent
+    tooltip = driver.find_element(By.ID, "tooltip")  # the hover on the way there
+    assert tooltip.is_displayed() and tooltip.text.startswith(f"police {agent}: HP ")
     js(driver, "window.replay.render()")
     info = driver.find_element(By.ID, "info-body").text
     assert "police" in info
