@@ -767,6 +767,8 @@ def _emit(draw: Any, node: Any, depth: int, top_form: bool, comments: bool, dial
         items = [items[0]] + [rest[i] for i in perm]
     if dialects and head == "qaf" and len(items) == 2 and items[1] in _CANONICAL_TO_ALIAS and draw(_BOOLS):
         items[1] = _CANONICAL_TO_ALIAS[items[1]]
+    if dialects and head == "delay" and len(items) == 3 and items[2] == "1" and draw(_BOOLS):
+        items = items[:2]  # a certain delay written as a bare number
     parts = [_emit(draw, x, depth + 1, False, comments, dialects) for x in items]
     if dialects and head in _LIST_FIELDS and len(parts) > 2 and draw(_BOOLS):
         return "(" + parts[0] + " " + ", ".join(parts[1:]) + ")"

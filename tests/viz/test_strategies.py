@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 import warnings
@@ -121,10 +122,11 @@ def _collect(strategy: st.SearchStrategy[object], probe: object, n: int = 40) ->
 
 
 def test_texts_show_comments_and_dialects() -> None:
-    pieces = (";;", "%", "q_and", "q_or", "spec_uses", ", ")
-    strategy = taems_texts(task_structures(min_resources=1, nle_kinds=("consumes",),
+    pieces = (";;", "%", r"\bq_and\b", r"\bq_or\b", "spec_uses", ", ", r"\(delay\s+[\d.]+\)")
+    strategy = taems_texts(task_structures(min_resources=1, nle_kinds=("consumes", "enables"),
                                            qafs=st.sampled_from(["q_min", "q_max"])))
-    assert _collect(strategy, lambda text: {p for p in pieces if p in text}) == set(pieces)
+    found = _collect(strategy, lambda text: {p for p in pieces if re.search(p, text)})
+    assert found == set(pieces)
 
 
 @FAST
@@ -180,8 +182,14 @@ def test_everything_shrinks_to_a_single_method() -> None:
 )
 def test_bad_arguments_raise_invalid_argument_when_drawn(strategy: st.SearchStrategy[object]) -> None:
     # building the strategy did not raise; drawing from it does
+
+    @settings(database=None, max_examples=1)
+    @given(strategy)
+    def draw(value: object) -> None:
+        pass
+
     with pytest.raises(InvalidArgument):
-        strategy.example()
+        draw()
 
 
 def test_repr_shows_how_it_was_built() -> None:
