@@ -71,10 +71,10 @@ def run(args: argparse.Namespace) -> int:
             if args.seed is not None and args.seed != log.seed:
                 raise SimError(f"--seed {args.seed} differs from the log's seed {log.seed}", file=args.log)
             scene = scene_from_log(scenario, log, args.cycle)
-        elif args.cycle is None or args.cycle <= 1:
+        elif args.cycle is None or args.cycle == 1:
             scene = scene_after_collapse(scenario, args.seed)
-            if args.cycle == 0:
-                scene = scene_from_log(scenario, _run_log(scenario, args, 1), 0)
+        elif args.cycle == 0:  # before the earthquake: the start of a (one-cycle) run
+            scene = scene_from_log(scenario, _run_log(scenario, args, 1), 0)
         else:
             scene = scene_from_log(scenario, _run_log(scenario, args, args.cycle), args.cycle)
         save_scene(scene, out, dpi=args.dpi)

@@ -87,6 +87,13 @@ def test_render_runs_agents_to_a_cycle_without_a_log(tmp_path: Path) -> None:
     assert "cycle 3" in out.read_text()
 
 
+def test_render_cycle_0_is_before_the_earthquake(tmp_path: Path) -> None:
+    out = tmp_path / "map.svg"
+    assert main(["render", str(RCRS_MAPS / "test"), "--agents", "null", "--cycle", "0", "-o", str(out)]) == 0
+    counts = layer_counts(out)
+    assert counts.get("blockades", 0) == 0 and counts.get("collapsed", 0) == 0 and counts["police"] == 1
+
+
 def test_render_errors(recorded_run, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     test_map = str(RCRS_MAPS / "test")
     assert main(["render", test_map, "-o", str(tmp_path / "map.gif")]) == 2
