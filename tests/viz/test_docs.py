@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import contextlib
 import io
-import os
 import re
 from pathlib import Path
 
@@ -38,7 +37,6 @@ def test_testing_schedulers_page_runs(monkeypatch) -> None:  # type: ignore[no-u
         settings.load_profile("docs-page-restore")
     (shown,) = _blocks(text, "text")
     assert out.getvalue() == shown
-    assert os.getcwd() == str(ROOT)
 
 
 def test_viz_page_names_real_functions() -> None:

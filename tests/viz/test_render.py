@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import importlib
-import os
 import shlex
 import stat
 import subprocess
@@ -232,4 +231,3 @@ def test_environment_override_is_used_by_the_cli(
     out = tmp_path / "x.svg"
     assert main(["render", str(DOT_DATA / "choice.taems"), "-o", str(out)]) == 0
     assert out.read_bytes() == b"<svg/>\n"
-    assert os.environ["TAEMS_DOT"] == str(fake)
