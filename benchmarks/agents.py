@@ -8,7 +8,8 @@
    generated city of about 1,200 roads, 600 buildings, 300 civilians and 135 agents
    (``AGENTS_BENCH_CYCLES`` cycles, default 30).
 
-Run: ``.venv/bin/python benchmarks/agents.py`` (``--no-big`` skips the big city).
+Run: ``.venv/bin/python benchmarks/agents.py`` (``--no-big`` skips the big city;
+``--means 1023:1033`` prints instead the calibration figures averaged over those seeds).
 Figures are recorded in ``docs/perf/agents.md``.
 """
 
@@ -141,7 +142,49 @@ def speed(scenario, cycles: int, label: str, **kwargs) -> None:
     )
 
 
+def calibration_means(name: str, seeds: range) -> None:
+    """Mean figures of ``name`` over ``seeds`` (docs/perf/sim.md's calibration table)."""
+    from rcrs_adapter.sim.scenario import load_scenario
+
+    scenario = load_scenario(MAPS / "calibration" / name, map_dir=MAPS / "test" / "map",
+                             config_dir=MAPS / "test" / "config")
+    rows = collections.defaultdict(list)
+    for seed in seeds:
+        env = RescueEnv(scenario, agents=factory, cycles=300)
+        observations = env.reset(seed=seed)
+        last_clear = 0
+        while not env.done:
+            cycle = env.time
+            actions = {a: env.agents[a].act(o) for a, o in observations.items()}
+            before = env.world.total_repair_cost()
+            observations = env.step(actions)
+            after = env.world.total_repair_cost()
+            if cycle == 1:
+                rows["repair cost at t = 1"].append(after)
+            elif after < before:
+                last_clear = cycle
+            if cycle == 3:
+                rows["buried at t = 3"].append(sum(h.buriedness > 0 for h in env.world.humans.values()
+                                                   if h.kind == "civilian"))
+            if cycle == 50:
+                rows["repair cost at t = 50"].append(after)
+        civilians = [h for h in env.world.humans.values() if h.kind == "civilian"]
+        rows["cleared in 300 cycles"].append(rows["repair cost at t = 1"][-1] - env.world.total_repair_cost())
+        rows["last cycle anything was cleared"].append(last_clear)
+        rows["alive at t = 300"].append(sum(h.hp > 0 for h in civilians))
+        rows["RSL21 at t = 300"].append(env.scores[-1].rsl21)
+        rows["paper score at t = 300"].append(env.scores[-1].paper)
+    print(f"\n## {name}: mean of seeds {seeds.start}..{seeds.stop - 1}")
+    for key, values in rows.items():
+        print(f"- {key}: {np.mean(values):.3f}")
+
+
 def main(argv: list[str]) -> None:
+    if "--means" in argv:  # --means A:B : calibration means over seeds A..B-1
+        first, stop = map(int, argv[argv.index("--means") + 1].split(":"))
+        for name in ("calib-1", "calib-2"):
+            calibration_means(name, range(first, stop))
+        return
     for name in ("calib-1", "calib-2"):
         calibrate(name)
     speed(MAPS / "test", 300, "test map")
