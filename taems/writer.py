@@ -53,6 +53,7 @@ import re
 from bisect import bisect_left
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from taems.errors import InvalidStructure, Span, TaemsError
 from taems.model import (
@@ -157,12 +158,13 @@ def number(x: float) -> str:
     >>> number(20.0), number(0.25), number(-3), number(1e-7), number(1e20)
     ('20', '0.25', '-3', '1e-07', '1e+20')
     """
-    if isinstance(x, bool):  # bool is an int; TAEMS has no booleans
-        return "1" if x else "0"
-    if isinstance(x, int):
-        return str(x)
-    x = float(x)
-    if math.isfinite(x) and x.is_integer() and abs(x) < 1e16:
+    if type(x) is not float:
+        if isinstance(x, bool):  # bool is an int; TAEMS has no booleans
+            return "1" if x else "0"
+        if isinstance(x, int):
+            return str(x)
+        x = float(x)
+    if x.is_integer() and -1e16 < x < 1e16:  # is_integer() is False for inf and nan
         return str(int(x))
     return repr(x)
 
@@ -188,8 +190,13 @@ def value(v: Value) -> str:
     return quote(str(v))
 
 
+@lru_cache(maxsize=4096)
 def distribution(d: Distribution) -> str:
-    """A distribution's flat ``v1 p1 v2 p2 ...`` list, values in increasing order."""
+    """A distribution's flat ``v1 p1 v2 p2 ...`` list, values in increasing order.
+
+    Cached: a file repeats few distinct distributions many times (the reader even
+    shares the objects), and a ``Distribution`` is immutable and hashable.
+    """
     return " ".join(f"{number(v)} {number(p)}" for v, p in d.pairs())
 
 
