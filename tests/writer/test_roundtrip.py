@@ -14,7 +14,7 @@ import taems
 from taems.diagnostics import TaemsWarning
 from taems.model import TaskStructure, UnknownForm
 from taems.writer import dumps, format_text
-from tests.conftest import CORPUS, EXAMPLES
+from tests.conftest import EXAMPLES
 from tests.writer.models import task_structures
 
 # A corpus file, and the mode it loads in (the README's expectations).
