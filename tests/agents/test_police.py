@@ -152,3 +152,22 @@ def test_subscribes_once_to_the_default_channel_at_ignore_time():
     # with commands accepted from t = 1, DefaultChannelSubscriber's own choice holds
     world, pf = _police(config={"kernel.agents.ignoreuntil": "1", "comms.channels.count": "4"})
     assert [c for c in pf.act(observe(1, me)) if isinstance(c, Subscribe)] == [Subscribe((2,))]
+
+
+def test_an_ambulance_known_only_from_the_start_positions_is_freed_too():
+    # the ambulance is not in the percept (say, out of sight), but RCRS told every
+    # agent at connect time where each rescue agent stands
+    from dataclasses import replace
+
+    world, _ = _police()
+    static = replace(world, agent_positions={AT: (11, 10000.0, 17000.0), PF: (11, 5000.0, 10000.0)})
+    pf = PoliceAgent(PF, static, seed=1)
+    me = human(PF, "police", 11, (5000.0, 10000.0))
+    trap = square_blockade(900, 11, 10000.0, 17000.0, 1500.0)
+    cmd = action(pf.act(observe(3, me, [trap], roads={11: (900,)})))
+    length = math.hypot(5000.0, 7000.0)
+    assert cmd == ClearArea(float(int(5000.0 + 5000.0 / length * 10000)), float(int(10000.0 + 7000.0 / length * 10000)))
+    # without the start positions the police does not know of it and walks on
+    _, unaware = _police()
+    cmd = action(unaware.act(observe(3, me, [trap], roads={11: (900,)})))
+    assert isinstance(cmd, Move) and cmd.path == (11, 12, 13, 41)
