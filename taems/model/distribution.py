@@ -45,7 +45,7 @@ class Distribution:
     ((1.0, 0.5), (2.0, 0.5))
     """
 
-    __slots__ = ("values", "probs", "_hash")
+    __slots__ = ("values", "probs", "_hash", "_mean", "_cum")
 
     values: NDArray[np.float64]
     probs: NDArray[np.float64]
@@ -57,7 +57,7 @@ class Distribution:
             raise ValueError("values and probabilities differ in length")
         if v.size == 0:
             raise ValueError("a distribution needs at least one value")
-        if v.size > 1:
+        if v.size > 1 and not bool((v[1:] > v[:-1]).all()):  # already sorted and distinct: common
             order = np.argsort(v, kind="stable")
             v, p = v[order], p[order]
             if np.any(v[1:] == v[:-1]):
@@ -68,6 +68,8 @@ class Distribution:
         object.__setattr__(self, "values", v)
         object.__setattr__(self, "probs", p)
         object.__setattr__(self, "_hash", None)
+        object.__setattr__(self, "_mean", None)
+        object.__setattr__(self, "_cum", None)
 
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError("Distribution is immutable")
@@ -107,7 +109,11 @@ class Distribution:
 
     def expected(self) -> float:
         """The mean."""
-        return float(np.dot(self.values, self.probs))
+        m = self._mean
+        if m is None:
+            m = float(np.dot(self.values, self.probs))
+            object.__setattr__(self, "_mean", m)
+        return m
 
     def variance(self) -> float:
         """The variance."""
@@ -116,7 +122,7 @@ class Distribution:
 
     def total(self) -> float:
         """Sum of the probabilities (1 for a proper distribution)."""
-        return float(self.probs.sum())
+        return float(self.probs.sum()) if self._cum is None else float(self._cum[-1])
 
     def cdf(self, x: float) -> float:
         """P(X <= x)."""
@@ -166,21 +172,39 @@ class Distribution:
         return Distribution(fn(self.values), self.probs)
 
     def _cdf_at(self, xs: NDArray[np.float64]) -> NDArray[np.float64]:
-        cum = np.cumsum(self.probs)
-        idx = np.searchsorted(self.values, xs, side="right") - 1
-        out = np.where(idx >= 0, cum[np.clip(idx, 0, None)], 0.0)
-        return out
+        cum = self._cum
+        if cum is None:
+            cum = np.concatenate(([0.0], np.cumsum(self.probs)))
+            object.__setattr__(self, "_cum", cum)
+        return cum[np.searchsorted(self.values, xs, side="right")]
+
+    def _proper(self) -> bool:
+        return abs(self.total() - 1.0) <= 1e-12
 
     def maximum(self, other: "Distribution") -> "Distribution":
-        """max(X, Y) of independent X and Y, by the product of their CDFs."""
+        """max(X, Y) of independent X and Y, by the product of their CDFs.
+
+        When one support lies wholly above the other, the answer is that variable
+        itself (no arithmetic, no rounding).
+        """
+        if self._proper() and other._proper():
+            if self.values[-1] <= other.values[0]:
+                return other
+            if other.values[-1] <= self.values[0]:
+                return self
         xs = np.union1d(self.values, other.values)
         cdf = self._cdf_at(xs) * other._cdf_at(xs)
         ps = np.diff(np.concatenate(([0.0], cdf)))
-        keep = ps > 0
+        keep = ps > 1e-15
         return Distribution(xs[keep], ps[keep])
 
     def minimum(self, other: "Distribution") -> "Distribution":
         """min(X, Y) of independent X and Y, by the product of their survival functions."""
+        if self._proper() and other._proper():
+            if self.values[-1] <= other.values[0]:
+                return self
+            if other.values[-1] <= self.values[0]:
+                return other
         xs = np.union1d(self.values, other.values)
         # P(min > x) = P(X > x) P(Y > x)
         surv = (self.total() - self._cdf_at(xs)) * (other.total() - other._cdf_at(xs))

@@ -1,0 +1,163 @@
+"""``taems schedule FILE``: Design-to-Criteria schedules of a TAEMS file.
+
+Usage::
+
+    taems schedule FILE [--agent A] [--weights Q,D,C] [--alternatives K|all]
+                        [--top N] [--format text|json] [--lenient]
+
+Text output is a table per schedule (rank, goodness, expected Q/D/C, then each
+method with its agent and expected start and finish). ``--format json`` prints one
+object whose ``schedules`` list holds, best first, ``methods``, ``agents``,
+``start``, ``finish``, ``quality``, ``duration``, ``cost`` (each
+``{"expected": x, "distribution": [[value, probability], ...]}``) and ``goodness``.
+
+Exit status: 0 success, 1 bad input or nothing schedulable (one line on standard
+error: ``file:line:col: error: ...`` where the problem has a place), 2 usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any
+
+from taems.errors import TaemsError
+
+__all__ = ["add_parser", "run", "parse_weights", "parse_alternatives", "format_text"]
+
+
+def parse_weights(text: str) -> tuple[float, float, float]:
+    """``"0.6,0.3,0.1"`` -> ``(0.6, 0.3, 0.1)``.
+
+    Examples
+    --------
+    >>> parse_weights("1,0,0")
+    (1.0, 0.0, 0.0)
+    """
+    parts = [p.strip() for p in text.split(",")]
+    try:
+        vals = tuple(float(p) for p in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"weights must be three numbers Q,D,C, not {text!r}") from None
+    if len(vals) != 3 or any(v < 0 for v in vals) or sum(vals) <= 0:
+        raise argparse.ArgumentTypeError(f"weights must be three non-negative numbers Q,D,C with a positive sum, not {text!r}")
+    return vals  # type: ignore[return-value]
+
+
+def parse_alternatives(text: str) -> int | None:
+    """``"all"`` -> None (no limit), else a positive integer.
+
+    Examples
+    --------
+    >>> parse_alternatives("all") is None, parse_alternatives("5")
+    (True, 5)
+    """
+    if text.strip().lower() == "all":
+        return None
+    try:
+        k = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--alternatives takes a positive integer or 'all', not {text!r}") from None
+    if k < 1:
+        raise argparse.ArgumentTypeError(f"--alternatives takes a positive integer or 'all', not {text!r}")
+    return k
+
+
+def _positive(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, not {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, not {text!r}")
+    return n
+
+
+def add_parser(subparsers: Any) -> argparse.ArgumentParser:
+    p = subparsers.add_parser(
+        "schedule",
+        help="rated Design-to-Criteria schedules of a TAEMS file",
+        description="Schedule a TAEMS file with the Design-to-Criteria scheduler and print the rated"
+        " schedules, best first. Exit 0 on success, 1 on bad input or when nothing can earn quality,"
+        " 2 on usage errors.",
+    )
+    p.add_argument("file", metavar="FILE", help="a TAEMS file ('-' reads standard input)")
+    p.add_argument("--agent", metavar="A", help="schedule only this agent's methods")
+    p.add_argument("--weights", type=parse_weights, metavar="Q,D,C",
+                   help="raw-goodness weights of quality, duration and cost (default 0.6,0.3,0.1,"
+                        " or the file's spec_evaluation_criteria)")
+    p.add_argument("--alternatives", type=parse_alternatives, default=10, metavar="K|all",
+                   help="root alternatives kept and rated (default 10; 'all' for no limit)")
+    p.add_argument("--top", type=_positive, default=None, metavar="N", help="print only the N best schedules")
+    p.add_argument("--format", choices=("text", "json"), default="text", help="output format (default text)")
+    p.add_argument("--lenient", action="store_true", help="read generator dialects leniently")
+    p.set_defaults(func=run)
+    return p
+
+
+def _load(path: str, lenient: bool) -> Any:
+    import taems
+
+    if path == "-":
+        return taems.loads(sys.stdin.read(), filename="<stdin>", lenient=lenient)
+    return taems.load(path, lenient=lenient)
+
+
+def _error_line(path: str, err: TaemsError) -> str:
+    span = err.span
+    if span is not None:
+        where = f"{span.file or path}:{span.line}:{span.col}"
+    else:
+        where = path
+    message = " ".join(str(err.message).split())
+    return f"{where}: error: {message}"
+
+
+def format_text(schedules: list[Any]) -> str:
+    """A readable table of rated schedules."""
+    lines = []
+    for s in schedules:
+        lines.append(
+            f"#{s.rank + 1}  goodness {s.goodness:.4f}   quality {s.expected_quality:.4g}"
+            f"   duration {s.expected_duration:.4g}   cost {s.expected_cost:.4g}"
+        )
+        width = max([len(m) for m in s.methods] + [6])
+        awidth = max([len(str(a)) for a in s.agents] + [5])
+        lines.append(f"    {'method':<{width}}  {'agent':<{awidth}}  {'start':>9}  {'finish':>9}")
+        for m, a, st, fi in zip(s.methods, s.agents, s.start, s.finish):
+            lines.append(f"    {m:<{width}}  {str(a if a is not None else '-'):<{awidth}}  {st:>9.3f}  {fi:>9.3f}")
+        if s.dropped:
+            lines.append(f"    dropped (cannot earn quality): {', '.join(s.dropped)}")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def run(args: argparse.Namespace) -> int:
+    from taems.dtc import schedule
+
+    name = "<stdin>" if args.file == "-" else args.file
+    try:
+        structure = _load(args.file, args.lenient)
+    except TaemsError as err:
+        print(_error_line(name, err), file=sys.stderr)
+        return 1
+    except OSError as err:
+        print(f"{name}: error: {err.strerror or err}", file=sys.stderr)
+        return 1
+    criteria = None
+    if args.weights is not None:
+        criteria = {"quality": args.weights[0], "duration": args.weights[1], "cost": args.weights[2]}
+    try:
+        found = schedule(structure, criteria=criteria, alternatives=args.alternatives, agent=args.agent)
+    except TaemsError as err:
+        print(_error_line(name, err), file=sys.stderr)
+        return 1
+    if args.top is not None:
+        found = found[: args.top]
+    if args.format == "json":
+        json.dump({"schedules": [s.to_json() for s in found]}, sys.stdout, indent=2)
+        sys.stdout.write("\n")
+    else:
+        sys.stdout.write(format_text(found))
+    return 0

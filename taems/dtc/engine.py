@@ -1,0 +1,594 @@
+"""Executing a schedule on scenarios: the one definition of what a schedule does.
+
+A *plan* is, per agent, the order in which it runs its methods. :func:`execute`
+runs a plan on many scenarios at once (numpy arrays with one column per scenario)
+as time unfolds, a discrete-event simulation in which every step starts (or skips)
+the next method of the agent that can act first:
+
+- an agent runs one method at a time, in its order; a method starts at the latest
+  of: the agent being free, its window's earliest start time, and every enabler
+  being active (source quality > 0, plus the delay);
+- a method whose enabler can no longer become active (its source ended, or is not
+  in the schedule, without quality) is skipped when that is known: no time, no
+  cost, no quality; a disabled method (its disabler active when it would start) is
+  skipped too;
+- facilitates and hinders use the source's quality when the target starts
+  (``Qs / Qs_max``) to scale the target's quality, duration and cost;
+- a method that finishes after its deadline earns 0 quality (it still ran);
+- the root's quality is the QAF tree over the methods' final qualities, with the
+  children's start and finish times for the order-sensitive QAFs.
+
+Scenarios come from :func:`enumerate_scenarios` (the whole joint outcome
+distribution with its probabilities: exact expectations) or
+:func:`sample_scenarios` (Monte Carlo).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from taems.model import qaf as qafs
+from taems.model import nle as nles
+from taems.model.distribution import Distribution
+from taems.dtc.problem import Effect, Problem
+
+__all__ = ["Scenarios", "Outcome", "execute", "execute_point", "execute_vectorised", "enumerate_scenarios", "sample_scenarios", "joint_size"]
+
+_EPS = 1e-9
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class Scenarios:
+    """Drawn or enumerated values: ``weight[s]`` sums to 1; ``quality[k]`` etc. are
+    arrays over scenarios for each method ``k`` of the plan; ``random[key]`` holds
+    the values of random delays and powers."""
+
+    weight: Array
+    quality: dict[int, Array]
+    duration: dict[int, Array]
+    cost: dict[int, Array]
+    random: dict[tuple[int, int, str], Array]
+
+    @property
+    def size(self) -> int:
+        return int(self.weight.size)
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What a plan did on every scenario."""
+
+    weight: Array
+    quality: Array  # root quality per scenario
+    duration: Array  # makespan
+    cost: Array
+    start: Array  # (P, S): one row per method of the plan, see ``index``
+    finish: Array
+    method_quality: Array  # (P, S)
+    ran: NDArray[np.bool_]  # (P, S)
+    index: dict[int, int]  # method index -> row
+
+    def mean(self, x: Array) -> float:
+        return float(np.dot(x, self.weight))
+
+
+def _method_support(problem: Problem, k: int, with_cost: bool) -> tuple[Array, Array, Array, Array]:
+    """Rows (quality, duration, cost, probability) of method ``k``'s joint support."""
+    key = ("support", k, with_cost)
+    got = problem.memo.get(key)
+    if got is None:
+        got = problem.memo[key] = _build_support(problem, k, with_cost)
+    return got
+
+
+def _build_support(problem: Problem, k: int, with_cost: bool) -> tuple[Array, Array, Array, Array]:
+    m = problem.methods[k]
+    qs, ds, cs, ps = [], [], [], []
+    for w, q, d, c in zip(m.densities, m.quality, m.duration, m.cost):
+        cv, cp = (c.values, c.probs) if with_cost else (np.array([c.expected()]), np.array([1.0]))
+        grid = np.meshgrid(np.arange(q.values.size), np.arange(d.values.size), np.arange(cv.size), indexing="ij")
+        qi, di, ci = (g.ravel() for g in grid)
+        qs.append(q.values[qi])
+        ds.append(d.values[di])
+        cs.append(cv[ci])
+        ps.append(w * q.probs[qi] * d.probs[di] * cp[ci])
+    return np.concatenate(qs), np.concatenate(ds), np.concatenate(cs), np.concatenate(ps)
+
+
+def _random_variables(problem: Problem, plan_methods: Sequence[int]) -> list[tuple[tuple[int, int, str], Distribution]]:
+    out = []
+    for k in plan_methods:
+        m = problem.methods[k]
+        for j, e in enumerate(m.gates + m.effects):
+            for attr in ("delay", "quality_power", "duration_power", "cost_power"):
+                d: Distribution = getattr(e, attr)
+                if not d.is_point():
+                    out.append(((k, j, attr), d))
+    return out
+
+
+def joint_size(problem: Problem, plan_methods: Sequence[int], *, with_cost: bool = False) -> int:
+    """Number of joint scenarios :func:`enumerate_scenarios` would build."""
+    n = 1
+    for k in plan_methods:
+        n *= problem.methods[k].support_size(with_cost)
+    for _, d in _random_variables(problem, plan_methods):
+        n *= len(d)
+    return n
+
+
+def enumerate_scenarios(problem: Problem, plan_methods: Sequence[int], *, with_cost: bool = True) -> Scenarios:
+    """Every joint outcome of the plan's methods (and random delays/powers) with its
+    probability. Without ``with_cost`` each cost is replaced by its mean given the
+    outcome, which keeps expected cost exact (a cost affects nothing else)."""
+    supports = [_method_support(problem, k, with_cost) for k in plan_methods]
+    extra = _random_variables(problem, plan_methods)
+    sizes = [s[3].size for s in supports] + [len(d) for _, d in extra]
+    total = int(np.prod(sizes)) if sizes else 1
+    flat = np.arange(total)
+    weight = np.ones(total)
+    stride = total
+    idx = []
+    for n in sizes:
+        stride //= n
+        i = (flat // stride) % n
+        idx.append(i)
+    q, d, c = {}, {}, {}
+    for j, (k, (qv, dv, cv, pv)) in enumerate(zip(plan_methods, supports)):
+        i = idx[j]
+        q[k], d[k], c[k] = qv[i], dv[i], cv[i]
+        weight = weight * pv[i]
+    rnd = {}
+    for j, (key, dist) in enumerate(extra):
+        i = idx[len(supports) + j]
+        rnd[key] = dist.values[i]
+        weight = weight * dist.probs[i]
+    return Scenarios(weight / weight.sum(), q, d, c, rnd)
+
+
+def sample_scenarios(problem: Problem, plan_methods: Sequence[int], *, rng: np.random.Generator, runs: int) -> Scenarios:
+    """``runs`` independent draws of every method's outcome (and random delays/powers)."""
+    q, d, c = {}, {}, {}
+    for k in plan_methods:
+        qv, dv, cv, pv = _method_support(problem, k, True)
+        i = rng.choice(pv.size, size=runs, p=pv / pv.sum())
+        q[k], d[k], c[k] = qv[i], dv[i], cv[i]
+    rnd = {}
+    for key, dist in _random_variables(problem, plan_methods):
+        rnd[key] = dist.sample(rng, size=runs)
+    return Scenarios(np.full(runs, 1.0 / runs), q, d, c, rnd)
+
+
+class _Rows:
+    """Rows of a (plan methods x scenarios) array, indexed by method index."""
+
+    __slots__ = ("a", "row")
+
+    def __init__(self, a: NDArray, row: dict[int, int]) -> None:
+        self.a, self.row = a, row
+
+    def __getitem__(self, k: int | Sequence[int]) -> NDArray:
+        if isinstance(k, (int, np.integer)):
+            return self.a[self.row[int(k)]]
+        return self.a[[self.row[j] for j in k]]
+
+    def __setitem__(self, k: int, v: NDArray) -> None:
+        self.a[self.row[int(k)]] = v
+
+
+class _State:
+    """The knowledge of the simulation so far, per scenario."""
+
+    def __init__(self, problem: Problem, plan_methods: set[int], size: int) -> None:
+        P = len(plan_methods)
+        self.p = problem
+        self.in_plan = plan_methods
+        self.index = {k: i for i, k in enumerate(sorted(plan_methods))}
+        self.arrays = dict(
+            processed=np.zeros((P, size), dtype=bool),
+            ran=np.zeros((P, size), dtype=bool),
+            start=np.full((P, size), np.nan),
+            finish=np.full((P, size), np.nan),
+            quality=np.zeros((P, size)),
+            cost=np.zeros((P, size)),
+        )
+        for name, arr in self.arrays.items():
+            setattr(self, name, _Rows(arr, self.index))
+        self.size = size
+        self.live = [bool(plan_methods.intersection(u)) for u in problem.under]
+
+    # -- activation of an NLE source -------------------------------------------------
+    def activation(self, node: int) -> Array:
+        """Time at which ``node`` first had quality > 0, as far as known (inf if not yet)."""
+        p = self.p
+        if node < 0:
+            return np.full(self.size, np.inf)
+        if p.is_method[node]:
+            k = p.method_of_node[node]
+            if k < 0 or k not in self.in_plan:
+                return np.full(self.size, np.inf)
+            ok = self.ran[k] & (self.quality[k] > 0)
+            return np.where(ok, self.finish[k], np.inf)
+        kids = [c for c, w in zip(p.children[node], p.child_weights[node]) if w > 0]
+        if not kids:
+            return np.full(self.size, np.inf)
+        acts = np.array([self.activation(c) for c in kids])
+        kind = qafs.combination_kind(p.qaf[node])
+        if kind == "and":
+            return acts.max(axis=0)
+        first = acts.min(axis=0)
+        if p.qaf[node] == "q_exactly_one" and len(kids) > 1:
+            second = np.partition(acts, 1, axis=0)[1]
+            first = np.where(second <= first + _EPS, np.inf, first)
+        return first
+
+    def never_active(self, node: int) -> NDArray[np.bool_]:
+        """True where ``node`` can no longer get quality: everything below it that is
+        in the plan has been processed and none of it made it active."""
+        p = self.p
+        methods = [k for k in p.under[node] if k in self.in_plan] if node >= 0 else []
+        if not methods:
+            return np.ones(self.size, dtype=bool)
+        done = self.processed[methods].all(axis=0)
+        return done & ~np.isfinite(self.activation(node))
+
+    def known_until(self, node: int) -> Array:
+        methods = [k for k in self.p.under[node] if k in self.in_plan] if node >= 0 else []
+        if not methods:
+            return np.zeros(self.size)
+        f = np.where(self.processed[methods], self.finish[methods], 0.0)
+        return f.max(axis=0)
+
+    # -- quality of a node at a time ----------------------------------------------------
+    def node_state(self, node: int, t: Array | float) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
+        """(quality, start, finish, ran) of ``node`` counting methods finished by ``t``."""
+        p = self.p
+        if p.is_method[node]:
+            k = p.method_of_node[node]
+            if k < 0 or k not in self.in_plan:
+                z = np.zeros(self.size)
+                return z, np.full(self.size, np.inf), np.zeros(self.size), np.zeros(self.size, dtype=bool)
+            done = self.ran[k] & (self.finish[k] <= np.asarray(t) + _EPS)
+            return (
+                np.where(done, self.quality[k], 0.0),
+                np.where(done, self.start[k], np.inf),
+                np.where(done, self.finish[k], 0.0),
+                done,
+            )
+        kids = p.children[node]
+        if not kids or not self.live[node]:
+            z = np.zeros(self.size)
+            return z, np.full(self.size, np.inf), z, np.zeros(self.size, dtype=bool)
+        states = [self.node_state(c, t) for c in kids]
+        q = np.array([s[0] * w for s, w in zip(states, p.child_weights[node])])
+        st = np.array([s[1] for s in states])
+        fi = np.array([s[2] for s in states])
+        rn = np.array([s[3] for s in states])
+        quality = qafs.accumulate(p.qaf[node], q, start=st, finish=fi, executed=rn)
+        anyran = rn.any(axis=0)
+        return (
+            np.asarray(quality),
+            np.where(anyran, np.where(rn, st, np.inf).min(axis=0), np.inf),
+            np.where(anyran, np.where(rn, fi, 0.0).max(axis=0), 0.0),
+            anyran,
+        )
+
+
+def _value(scen: Scenarios, key: tuple[int, int, str], dist: Distribution) -> Array | float:
+    v = scen.random.get(key)
+    return float(dist.values[0]) if v is None else v
+
+
+def execute(problem: Problem, sequences: Sequence[Sequence[int]], scen: Scenarios) -> Outcome:
+    """Run the plan (``sequences[a]``: agent ``a``'s methods in order) on every scenario.
+
+    One scenario goes through :func:`execute_point` (plain Python), more through
+    :func:`execute_vectorised`.
+
+    Returns
+    -------
+    Outcome
+        Root quality, makespan and total cost per scenario, and each method's times.
+    """
+    if scen.size == 1:
+        return execute_point(problem, sequences, scen)
+    return execute_vectorised(problem, sequences, scen)
+
+
+def execute_vectorised(problem: Problem, sequences: Sequence[Sequence[int]], scen: Scenarios) -> Outcome:
+    """:func:`execute` with numpy arrays over the scenarios."""
+    S = scen.size
+    plan = {k for seq in sequences for k in seq}
+    st = _State(problem, plan, S)
+    A = len(sequences)
+    seqs = [np.array(list(seq) + [-1], dtype=np.int64) for seq in sequences]
+    ptr = np.zeros((A, S), dtype=np.int64)
+    free = np.zeros((A, S))
+    cols = np.arange(S)
+    for _ in range(len(plan)):
+        cand = np.full((A, S), np.inf)
+        skip = np.zeros((A, S), dtype=bool)
+        nxt = np.stack([seqs[a][ptr[a]] for a in range(A)]) if A else np.zeros((0, S), dtype=np.int64)
+        for a in range(A):
+            for k in _distinct(nxt[a]):
+                if k < 0:
+                    continue
+                mask = nxt[a] == k
+                m = problem.methods[k]
+                t = np.maximum(free[a], m.est)
+                never = np.zeros(S, dtype=bool)
+                until = free[a].copy()
+                for j, g in enumerate(m.gates):
+                    if g.kind != "enables":
+                        continue
+                    act = st.activation(g.source)
+                    t = np.maximum(t, act + _value(scen, (k, j, "delay"), g.delay))
+                    nv = st.never_active(g.source)
+                    never |= nv
+                    until = np.maximum(until, np.where(nv, st.known_until(g.source), 0.0))
+                for j in m.after:
+                    if j in plan:
+                        t = np.maximum(t, np.where(st.processed[j], st.finish[j], np.inf))
+                c = np.where(never, until, t)
+                cand[a] = np.where(mask, c, cand[a])
+                skip[a] = np.where(mask, never, skip[a])
+        pending = nxt >= 0
+        if not pending.any():
+            break
+        best = np.argmin(cand, axis=0)
+        when = cand[best, cols]
+        stuck = ~np.isfinite(when) & pending.any(axis=0)
+        if stuck.any():
+            # a method that would wait forever is skipped at its agent's free time
+            first = np.argmax(pending, axis=0)
+            best = np.where(stuck, first, best)
+            when = np.where(stuck, free[best, cols], when)
+        active = pending.any(axis=0)
+        for a in range(A):
+            chosen_a = active & (best == a)
+            if not chosen_a.any():
+                continue
+            for k in _distinct(nxt[a][chosen_a]):
+                mask = chosen_a & (nxt[a] == k)
+                _process(problem, st, scen, int(k), mask, when, skip[a] | stuck, free[a])
+                ptr[a] = np.where(mask, ptr[a] + 1, ptr[a])
+    root_q = st.node_state(problem.root_index, np.inf)[0]
+    arr = st.arrays
+    if plan:
+        makespan = np.where(arr["ran"], arr["finish"], 0.0).max(axis=0)
+        cost = np.where(arr["ran"], arr["cost"], 0.0).sum(axis=0)
+    else:
+        makespan = cost = np.zeros(S)
+    return Outcome(scen.weight, root_q, makespan, cost, arr["start"], arr["finish"], arr["quality"], arr["ran"],
+                   st.index)
+
+
+def _distinct(x: NDArray[np.int64]) -> list[int]:
+    """The distinct values of ``x``; cheap when they are all the same (the usual case)."""
+    if x.size == 0:
+        return []
+    lo = int(x.min())
+    if lo == int(x.max()):
+        return [lo]
+    return [int(v) for v in np.unique(x)]
+
+
+def _process(
+    problem: Problem,
+    st: _State,
+    scen: Scenarios,
+    k: int,
+    mask: NDArray[np.bool_],
+    when: Array,
+    skip: NDArray[np.bool_],
+    free: Array,
+) -> None:
+    """Start (or skip) method ``k`` at ``when`` on the scenarios in ``mask``; ``free``
+    (the agent's free time) is updated in place."""
+    m = problem.methods[k]
+    S = st.size
+    skipped = skip.copy()
+    for j, g in enumerate(m.gates):
+        if g.kind == "disables":
+            act = st.activation(g.source)
+            skipped |= act + _value(scen, (k, j, "delay"), g.delay) <= when + _EPS
+    q = scen.quality[k].copy()
+    d = scen.duration[k].copy()
+    c = scen.cost[k].copy()
+    base = len(m.gates)
+    for j, e in enumerate(m.effects):
+        key = (k, base + j)
+        delay = _value(scen, key + ("delay",), e.delay)
+        qs = st.node_state(e.source, when - delay)[0]
+        r = nles.ratio(qs, problem.max_quality[e.source])
+        fq, fd, fc = nles.factors(
+            e.kind,
+            ratio=r,
+            quality_power=_value(scen, key + ("quality_power",), e.quality_power),
+            duration_power=_value(scen, key + ("duration_power",), e.duration_power),
+            cost_power=_value(scen, key + ("cost_power",), e.cost_power),
+        )
+        q, d, c = q * fq, d * fd, c * fc
+    fin = when + d
+    runs = mask & ~skipped
+    sk = mask & skipped
+    st.processed[k] |= mask
+    st.ran[k] |= runs
+    st.start[k] = np.where(mask, when, st.start[k])
+    st.finish[k] = np.where(runs, fin, np.where(sk, when, st.finish[k]))
+    meets = fin <= m.deadline + _EPS
+    st.quality[k] = np.where(runs, np.where(meets, q, 0.0), st.quality[k])
+    st.cost[k] = np.where(runs, c, st.cost[k])
+    free[:] = np.where(runs, fin, np.where(sk, when, free))
+    del S
+
+
+# -- one scenario, in plain Python ----------------------------------------------------------
+# The same rules as :func:`execute`, without numpy: a plan with one scenario (point
+# outcomes) is evaluated far more often than any other while orders are searched.
+# ``tests/dtc/test_engine.py`` checks that both give identical results.
+
+_INF = float("inf")
+
+
+class _PointState:
+    def __init__(self, problem: Problem, plan: set[int]) -> None:
+        self.p = problem
+        self.in_plan = plan
+        self.processed: set[int] = set()
+        self.ran: set[int] = set()
+        self.start: dict[int, float] = {}
+        self.finish: dict[int, float] = {}
+        self.quality: dict[int, float] = {}
+        self.cost: dict[int, float] = {}
+        self.live = [bool(plan.intersection(u)) for u in problem.under]
+
+    def activation(self, node: int) -> float:
+        p = self.p
+        if node < 0:
+            return _INF
+        if p.is_method[node]:
+            k = p.method_of_node[node]
+            if k in self.ran and self.quality[k] > 0:
+                return self.finish[k]
+            return _INF
+        kids = [c for c, w in zip(p.children[node], p.child_weights[node]) if w > 0]
+        if not kids:
+            return _INF
+        acts = [self.activation(c) for c in kids]
+        if qafs.combination_kind(p.qaf[node]) == "and":
+            return max(acts)
+        first = min(acts)
+        if p.qaf[node] == "q_exactly_one" and len(acts) > 1:
+            if sorted(acts)[1] <= first + _EPS:
+                return _INF
+        return first
+
+    def never_active(self, node: int) -> bool:
+        methods = [k for k in self.p.under[node] if k in self.in_plan] if node >= 0 else []
+        if not methods:
+            return True
+        return all(k in self.processed for k in methods) and self.activation(node) == _INF
+
+    def known_until(self, node: int) -> float:
+        methods = [k for k in self.p.under[node] if k in self.processed] if node >= 0 else []
+        return max((self.finish[k] for k in methods), default=0.0)
+
+    def node_state(self, node: int, t: float) -> tuple[float, float, float, bool]:
+        p = self.p
+        if p.is_method[node]:
+            k = p.method_of_node[node]
+            if k in self.ran and self.finish[k] <= t + _EPS:
+                return self.quality[k], self.start[k], self.finish[k], True
+            return 0.0, _INF, 0.0, False
+        kids = p.children[node]
+        if not kids or not self.live[node]:
+            return 0.0, _INF, 0.0, False
+        states = [self.node_state(c, t) for c in kids]
+        q = [s[0] * w for s, w in zip(states, p.child_weights[node])]
+        quality = qafs.accumulate_numbers(
+            p.qaf[node], q, start=[s[1] for s in states], finish=[s[2] for s in states],
+            executed=[s[3] for s in states],
+        )
+        ran = [s for s in states if s[3]]
+        if not ran:
+            return quality, _INF, 0.0, False
+        return quality, min(s[1] for s in ran), max(s[2] for s in ran), True
+
+
+def _point(scen: Scenarios, key: tuple[int, int, str], dist: Distribution) -> float:
+    v = scen.random.get(key)
+    return float(dist.values[0]) if v is None else float(v[0])
+
+
+def execute_point(problem: Problem, sequences: Sequence[Sequence[int]], scen: Scenarios) -> Outcome:
+    """:func:`execute` for a single scenario, in plain Python."""
+    plan = {k for seq in sequences for k in seq}
+    st = _PointState(problem, plan)
+    A = len(sequences)
+    ptr = [0] * A
+    free = [0.0] * A
+    for _ in range(len(plan)):
+        best = None
+        for a in range(A):
+            seq = sequences[a]
+            if ptr[a] >= len(seq):
+                continue
+            k = seq[ptr[a]]
+            m = problem.methods[k]
+            t = max(free[a], m.est)
+            never = False
+            until = free[a]
+            for j, g in enumerate(m.gates):
+                if g.kind != "enables":
+                    continue
+                t = max(t, st.activation(g.source) + _point(scen, (k, j, "delay"), g.delay))
+                if st.never_active(g.source):
+                    never = True
+                    until = max(until, st.known_until(g.source))
+            for j in m.after:
+                if j in plan:
+                    t = max(t, st.finish[j] if j in st.processed else _INF)
+            c = until if never else t
+            if best is None or c < best[0]:
+                best = (c, a, k, never)
+        if best is None:
+            break
+        when, a, k, skip = best
+        if when == _INF:  # everyone waits forever: skip the first agent's next method
+            a = min(i for i in range(A) if ptr[i] < len(sequences[i]))
+            k, when, skip = sequences[a][ptr[a]], free[a], True
+        m = problem.methods[k]
+        for j, g in enumerate(m.gates):
+            if g.kind == "disables" and st.activation(g.source) + _point(scen, (k, j, "delay"), g.delay) <= when + _EPS:
+                skip = True
+        st.processed.add(k)
+        st.start[k] = when
+        if skip:
+            st.finish[k] = when
+            free[a] = when
+        else:
+            q = float(scen.quality[k][0])
+            d = float(scen.duration[k][0])
+            c = float(scen.cost[k][0])
+            base = len(m.gates)
+            for j, e in enumerate(m.effects):
+                key = (k, base + j)
+                qs = st.node_state(e.source, when - _point(scen, key + ("delay",), e.delay))[0]
+                fq, fd, fc = nles.factors(
+                    e.kind,
+                    ratio=nles.ratio(qs, problem.max_quality[e.source]),
+                    quality_power=_point(scen, key + ("quality_power",), e.quality_power),
+                    duration_power=_point(scen, key + ("duration_power",), e.duration_power),
+                    cost_power=_point(scen, key + ("cost_power",), e.cost_power),
+                )
+                q, d, c = q * fq, d * fd, c * fc
+            fin = when + d
+            st.ran.add(k)
+            st.finish[k] = fin
+            st.quality[k] = q if fin <= m.deadline + _EPS else 0.0
+            st.cost[k] = c
+            free[a] = fin
+        ptr[a] += 1
+    index = {k: i for i, k in enumerate(sorted(plan))}
+    P = len(index)
+    start = np.full((P, 1), np.nan)
+    finish = np.full((P, 1), np.nan)
+    mq = np.zeros((P, 1))
+    ran = np.zeros((P, 1), dtype=bool)
+    for k in st.processed:
+        i = index[k]
+        start[i, 0] = st.start[k]
+        finish[i, 0] = st.finish[k]
+        mq[i, 0] = st.quality.get(k, 0.0)
+        ran[i, 0] = k in st.ran
+    root_q = st.node_state(problem.root_index, _INF)[0]
+    makespan = max((st.finish[k] for k in st.ran), default=0.0)
+    cost = sum(st.cost[k] for k in st.ran)
+    return Outcome(scen.weight, np.array([root_q]), np.array([makespan]), np.array([cost]), start, finish, mq, ran,
+                   index)

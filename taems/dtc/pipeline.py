@@ -1,0 +1,420 @@
+"""The scheduler's entry point: structure -> alternatives -> schedules -> rated schedules.
+
+Examples
+--------
+>>> from taems.model import Method, Outcome, Task, TaskStructure
+>>> s = TaskStructure(forms=(
+...     Task("T", qaf="q_exactly_one", subtasks=("a", "b")),
+...     Method("a", agent="A", outcomes=(Outcome.certain(quality=10, duration=5, cost=2),)),
+...     Method("b", agent="A", outcomes=(Outcome.certain(quality=6, duration=1, cost=1),))))
+>>> [(x.methods, round(x.goodness, 4)) for x in schedule(s)]
+[(('b',), 0.65), (('a',), 0.6)]
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from taems.dtc.alternatives import generate, members
+from taems.dtc.criteria import rate, resolve_criteria, sort_key
+from taems.dtc.problem import Problem, compile_problem, tree_index
+from taems.dtc.schedule import ENUM_LIMIT, Evaluation, order
+from taems.dtc.types import CriteriaOptions, Schedule
+from taems.errors import NoFeasibleSchedule
+from taems.model import qaf as qafs
+from taems.model.distribution import DEFAULT_MAX_POINTS, Distribution
+from taems.model.structure import TaskStructure
+
+__all__ = ["schedule", "rate_schedules", "diagnose", "MAX_CHUNKS"]
+
+#: When none of the K best root alternatives earns quality once evaluated, up to this
+#: many groups of K (in estimated order) are tried before giving up.
+MAX_CHUNKS = 3
+
+
+def schedule(
+    structure: TaskStructure,
+    *,
+    criteria: Any = None,
+    alternatives: int | None = 10,
+    agent: str | None = None,
+    rng: np.random.Generator | None = None,
+    node_cap: int | None = 50,
+    root: str | None = None,
+    enum_limit: int = ENUM_LIMIT,
+    max_points: int = DEFAULT_MAX_POINTS,
+) -> list[Schedule]:
+    """Rated schedules for ``structure``, best first.
+
+    Parameters
+    ----------
+    structure : TaskStructure
+    criteria : optional
+        Rating options (see :func:`taems.dtc.criteria.resolve_criteria`); default:
+        the structure's ``spec_evaluation_criteria``, else the paper's goodness.
+    alternatives : int or None
+        K, the root alternatives kept and rated (the set S); None keeps them all.
+    agent : str, optional
+        Schedule only this agent's methods (and methods without an agent).
+    rng : numpy.random.Generator, optional
+        Accepted for interface stability; the scheduler is deterministic and does
+        not draw from it.
+    node_cap : int or None
+        Alternatives kept at each interior node where they multiply (None: all).
+    root : str, optional
+        The task to schedule (default: the structure's root).
+    enum_limit : int
+        Joint outcome spaces up to this size are evaluated exactly.
+    max_points : int
+        Support size of the reported distributions (means are kept exact).
+
+    Returns
+    -------
+    list of Schedule
+        Best first; ties broken by :func:`taems.dtc.criteria.sort_key`.
+
+    Raises
+    ------
+    NoFeasibleSchedule
+        Nothing can earn quality; the message says why.
+    """
+    del rng  # deterministic by design
+    options = resolve_criteria(criteria, structure)
+    if alternatives is not None:
+        reduced = _choice_shortcut(structure, options, alternatives, agent, root)
+        if reduced is not None:
+            structure = reduced
+    problem = compile_problem(structure, agent=agent, root=root)
+    if not problem.methods:
+        raise NoFeasibleSchedule(diagnose(problem))
+    fast = _fast_singletons(problem, options, alternatives, max_points)
+    if fast is not None:
+        return fast
+    found = _search(problem, options, alternatives, node_cap, enum_limit)
+    if found is None and node_cap is not None:
+        found = _search(problem, options, alternatives, node_cap * 4, enum_limit)
+    if found is None:
+        why = diagnose(problem)
+        if node_cap is not None:
+            why = (f"the focused search (node_cap={node_cap}, then {node_cap * 4}) found no alternative "
+                   f"that earns quality; node_cap=None searches them all. {why}")
+        raise NoFeasibleSchedule(why)
+    return found
+
+
+def _search(
+    problem: Problem, options: CriteriaOptions, alternatives: int | None, node_cap: int | None, enum_limit: int
+) -> list[Schedule] | None:
+    alts = generate(problem, options, node_cap=node_cap, root_cap=None)
+    masks = list(alts.masks)
+    K = len(masks) if alternatives is None else max(1, alternatives)
+    cache: dict = {}
+    seen: set = set()
+    # the K best root alternatives form S; should none of them earn anything once
+    # ordered and evaluated, the next K are tried (estimates are only estimates)
+    for lo in range(0, min(len(masks), K * MAX_CHUNKS), K):
+        rows: list[tuple[tuple[int, ...], Evaluation, tuple[int, ...]]] = []
+        for mask in masks[lo : lo + K]:
+            ev, dropped = order(problem, members(mask), enum_limit=enum_limit, cache=cache)
+            if ev.plan in seen:
+                continue  # two alternatives that reduce to the same plan are one schedule
+            seen.add(ev.plan)
+            rows.append((members(mask), ev, dropped))
+        if rows and max(ev.expected_quality for _, ev, _ in rows) > 0:
+            return rate_schedules(problem, rows, options)
+    return None
+
+
+def rate_schedules(
+    problem: Problem,
+    rows: list[tuple[tuple[int, ...], Evaluation, tuple[int, ...]]],
+    options: CriteriaOptions,
+) -> list[Schedule]:
+    """Rate evaluated plans relative to each other and build the schedules, best first."""
+    if not rows or max(ev.expected_quality for _, ev, _ in rows) <= 0:
+        raise NoFeasibleSchedule(diagnose(problem))
+    q = np.array([ev.expected_quality for _, ev, _ in rows])
+    d = np.array([ev.expected_duration for _, ev, _ in rows])
+    c = np.array([ev.expected_cost for _, ev, _ in rows])
+    cert = tuple(np.array([ev.certainty[i] for _, ev, _ in rows]) for i in range(3))
+    g = rate(q, d, c, options, certainty=cert)  # type: ignore[arg-type]
+    labels = problem.method_labels
+    built = []
+    for (alt, ev, dropped), gi in zip(rows, g):
+        ms = [k for seq in ev.plan for k in seq]
+        ms.sort(key=lambda k: (ev.start[k], problem.methods[k].agent, labels[k]))
+        alt_labels = tuple(sorted(labels[k] for k in alt))
+        built.append(
+            (
+                sort_key(float(gi), ev.expected_quality, ev.expected_duration, ev.expected_cost,
+                         tuple(sorted(labels[k] for k in ms))),
+                Schedule(
+                    methods=tuple(labels[k] for k in ms),
+                    agents=tuple(problem.agent_names[problem.methods[k].agent] for k in ms),
+                    start=tuple(float(ev.start[k]) for k in ms),
+                    finish=tuple(float(ev.finish[k]) for k in ms),
+                    quality=ev.quality,
+                    duration=ev.duration,
+                    cost=ev.cost,
+                    goodness=float(gi),
+                    alternative=alt_labels,
+                    method_quality=tuple(float(ev.method_quality[k]) for k in ms),
+                    dropped=tuple(labels[k] for k in dropped),
+                    root=problem.root,
+                    sequences=tuple(tuple(labels[k] for k in seq) for seq in ev.plan if seq),
+                    details=(
+                        ("exact", 1.0 if ev.exact else 0.0),
+                        ("scenarios", float(ev.scenarios)),
+                        ("certainty_quality", ev.certainty[0]),
+                        ("certainty_duration", ev.certainty[1]),
+                        ("certainty_cost", ev.certainty[2]),
+                    ),
+                ),
+            )
+        )
+    built.sort(key=lambda x: x[0])
+    return [_with_rank(s, i) for i, (_, s) in enumerate(built)]
+
+
+def _with_rank(s: Schedule, rank: int) -> Schedule:
+    from dataclasses import replace
+
+    return replace(s, rank=rank)
+
+
+# -- the fast path: every root alternative is a single method, no NLEs -----------------
+
+
+def _choice_shortcut(
+    structure: TaskStructure, options: CriteriaOptions, k: int, agent: str | None, root: str | None
+) -> TaskStructure | None:
+    """For the PF template's shape (a chain of one-child tasks ending in a
+    ``q_exactly_one`` over methods, no NLEs), rate every candidate straight from the
+    model and return the structure cut down to the K best, so only those are
+    compiled. None when the shape does not match (the general path runs)."""
+    from dataclasses import replace
+
+    from taems.model.structure import Method, Task
+
+    tree = tree_index(structure)
+    nodes = tree.nodes
+    roots = tree.roots if root is None else (root,)
+    if len(roots) != 1 or roots[0] not in nodes:
+        return None
+    chain = []
+    cur = nodes[roots[0]]
+    while isinstance(cur, Task):
+        kids = tree.children.get(cur.label, ())
+        chain.append(cur)
+        if len(kids) == 1 and isinstance(nodes.get(kids[0]), Task):
+            cur = nodes[kids[0]]
+            continue
+        break
+    last = chain[-1] if chain else None
+    if last is None or qafs.canonical(last.qaf) != "q_exactly_one":
+        return None
+    labels = tree.children.get(last.label, ())
+    if len(labels) <= k or any(True for f in structure.forms if type(f).__name__ == "NLE"):
+        return None
+    est0, dl0, w0 = 0.0, float("inf"), 1.0
+    for t in chain:
+        if t.earliest_start_time is not None:
+            est0 = max(est0, float(t.earliest_start_time))
+        if t.deadline is not None:
+            dl0 = min(dl0, float(t.deadline))
+        if t is not chain[0]:
+            w0 *= t.weighting_factor
+    ms = [nodes.get(lab) for lab in labels]
+    if (
+        agent is None
+        and dl0 == float("inf")
+        and all(type(m) is Method and len(m.outcomes) == 1 and m.deadline is None for m in ms)
+        and not any(len(tree.parents.get(lab, ())) != 1 for lab in labels)
+    ):
+        keep = list(labels)
+        outs = [m.outcomes[0] for m in ms]  # type: ignore[union-attr]
+        est_arr = np.array([est0 if m.earliest_start_time is None else max(est0, float(m.earliest_start_time))  # type: ignore[union-attr]
+                            for m in ms])
+        w_arr = np.array([w0 * m.weighting_factor for m in ms])  # type: ignore[union-attr]
+        q_arr = _means([o.quality for o in outs]) * w_arr
+        d_arr = _means([o.duration for o in outs]) + est_arr
+        c_arr = _means([o.cost for o in outs])
+        if any(m.arrival_time is not None for m in ms):  # type: ignore[union-attr]
+            return None
+    else:
+        got = _candidates(tree, labels, nodes, agent, est0, dl0, w0)
+        if got is None:
+            return None
+        keep, q_arr, d_arr, c_arr = got
+    if len(keep) <= k:
+        return None
+    g = rate(q_arr, d_arr, c_arr, options)
+    top = np.lexsort((np.arange(len(keep)), -q_arr, -g))[:k]
+    chosen = tuple(keep[i] for i in sorted(top.tolist()))
+    forms = [f for f in structure.forms if not isinstance(f, (Task, Method))]
+    forms += [t for t in chain[:-1]] + [replace(last, subtasks=chosen)] + [nodes[x] for x in chosen]
+    return TaskStructure(tuple(forms), structure.version, filename=structure.filename)
+
+
+def _means(dists: list[Distribution]) -> np.ndarray:
+    """Means of many distributions with a handful of numpy calls."""
+    sizes = np.fromiter((d.values.size for d in dists), dtype=np.int64, count=len(dists))
+    vals = np.concatenate([d.values for d in dists])
+    probs = np.concatenate([d.probs for d in dists])
+    starts = np.concatenate(([0], np.cumsum(sizes)[:-1]))
+    return np.add.reduceat(vals * probs, starts)
+
+
+def _candidates(tree, labels, nodes, agent, est0, dl0, w0):  # type: ignore[no-untyped-def]
+    from taems.model.structure import Method
+
+    keep, eq, ed, ec = [], [], [], []
+    for lab in labels:
+        m = nodes.get(lab)
+        if not isinstance(m, Method) or len(tree.parents.get(lab, ())) != 1:
+            return None
+        if agent is not None and m.agent not in (None, agent):
+            continue
+        est = est0 if m.earliest_start_time is None else max(est0, float(m.earliest_start_time))
+        if m.arrival_time is not None:
+            est = max(est, float(m.arrival_time))
+        dl = dl0 if m.deadline is None else min(dl0, float(m.deadline))
+        w = w0 * m.weighting_factor
+        q = d = c = 0.0
+        for o in m.outcomes:
+            meet = 1.0 if dl == float("inf") else o.duration.cdf(dl - est)
+            q += o.density * o.quality.expected() * meet
+            d += o.density * o.duration.expected()
+            c += o.density * o.cost.expected()
+        keep.append(lab)
+        eq.append(q * w)
+        ed.append(est + d)
+        ec.append(c)
+    return keep, np.array(eq), np.array(ed), np.array(ec)
+
+
+
+def _singleton_tree(problem: Problem) -> bool:
+    """True when every root alternative is one method: each task either picks exactly
+    one child or has a single child."""
+    if problem.has_nles:
+        return False
+    for n, kids in enumerate(problem.children):
+        if problem.is_method[n]:
+            continue
+        if len(kids) > 1 and qafs.combination_kind(problem.qaf[n]) != "one":
+            return False
+    return True
+
+
+def _fast_singletons(
+    problem: Problem, options: CriteriaOptions, k: int | None, max_points: int
+) -> list[Schedule] | None:
+    """Vectorised rating of single-method alternatives (the PF template's shape).
+
+    A lone method starts at its earliest start time; it earns its quality (times the
+    weighting factors up to the root) when it meets its deadline. Expected values are
+    exact, so rating every candidate needs no distribution objects; only the K kept
+    are built into schedules.
+    """
+    if not _singleton_tree(problem):
+        return None
+    ms = problem.methods
+    n = len(ms)
+    w = np.array(problem.parent_chain_weight)
+    eq = np.array([m.expected_quality for m in ms]) * w
+    ed = np.array([m.est + m.expected_duration for m in ms])
+    ec = np.array([m.expected_cost for m in ms])
+    for i, m in enumerate(ms):
+        if m.deadline != np.inf:
+            eq[i] = w[i] * sum(
+                dens * q.expected() * d.cdf(m.deadline - m.est)
+                for dens, q, d in zip(m.densities, m.quality, m.duration)
+            )
+    g = rate(eq, ed, ec, options)
+    idx = np.lexsort((np.arange(n), -eq, -g))
+    if k is not None:
+        idx = idx[:k]
+    rows = []
+    for i in idx.tolist():
+        rows.append(((i,), _single_evaluation(problem, i, w[i], max_points), ()))
+    return rate_schedules(problem, rows, options)
+
+
+def _single_evaluation(problem: Problem, i: int, weight: float, max_points: int) -> Evaluation:
+    m = problem.methods[i]
+    qs, ds, cs, ws = [], [], [], []
+    for dens, q, d, c in zip(m.densities, m.quality, m.duration, m.cost):
+        meet = 1.0 if m.deadline == np.inf else d.cdf(m.deadline - m.est)
+        parts = [q.scale(weight)]
+        pw = [dens * meet]
+        if meet < 1.0:
+            parts.append(Distribution.point(0.0))
+            pw.append(dens * (1.0 - meet))
+        qs.extend(parts)
+        ws.extend(pw)
+        ds.append(d + m.est)
+        cs.append(c)
+    dens = list(m.densities)
+    full = (Distribution.mixture(qs, ws), Distribution.mixture(ds, dens), Distribution.mixture(cs, dens))
+    eq, ed, ec = (x.expected() for x in full)
+    tol = 1e-9 * max(1.0, abs(eq), abs(ed), abs(ec))
+    certainty = (
+        float(full[0].probs[full[0].values >= eq - tol].sum()),
+        float(full[1].probs[full[1].values <= ed + tol].sum()),
+        float(full[2].probs[full[2].values <= ec + tol].sum()),
+    )
+    quality, duration, cost = (x.compress(max_points) for x in full)
+    M = len(problem.methods)
+    start = np.full(M, np.nan)
+    finish = np.full(M, np.nan)
+    mq = np.zeros(M)
+    runp = np.zeros(M)
+    start[i], finish[i], mq[i], runp[i] = m.est, ed, eq / weight if weight else 0.0, 1.0
+    return Evaluation(
+        plan=tuple(tuple([i]) if a == m.agent else () for a in range(len(problem.agent_names))),
+        quality=quality,
+        duration=duration,
+        cost=cost,
+        expected_quality=eq,
+        expected_duration=ed,
+        expected_cost=ec,
+        start=start,
+        finish=finish,
+        method_quality=mq,
+        run_probability=runp,
+        certainty=certainty,
+        exact=True,
+        scenarios=1,
+    )
+
+
+# -- why nothing can be scheduled ---------------------------------------------------------
+
+
+def diagnose(problem: Problem) -> str:
+    """One sentence on why no schedule of ``problem`` can earn quality."""
+    root = problem.root
+    if not problem.methods:
+        return f"no method under {root!r} can be scheduled" + (
+            "" if len(problem.agent_names) else " (no method at all, or none for the agent asked)"
+        )
+    ms = problem.methods
+    if all(m.max_quality <= 0 for m in ms):
+        return f"every method under {root!r} has quality 0 in all its outcomes"
+    late = [m.label for m in ms if m.est + m.min_duration > m.deadline + 1e-9]
+    blocked = [
+        m.label
+        for m in ms
+        if any(g.kind == "enables" and g.source < 0 for g in m.gates)
+    ]
+    reasons = []
+    if late:
+        reasons.append(f"cannot meet their deadlines: {', '.join(late[:8])}")
+    if blocked:
+        reasons.append(f"enabled only by nodes outside the schedule: {', '.join(blocked[:8])}")
+    if reasons:
+        return f"no alternative of {root!r} earns quality; methods that " + "; methods that ".join(reasons)
+    return f"no alternative of {root!r} earns quality under its QAFs and non-local effects"
