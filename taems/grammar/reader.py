@@ -6,8 +6,8 @@ installed wheel), compiled once into a lark LALR(1) parser with the custom lexer
 :mod:`taems.grammar.builder` as its inline transformer: text becomes a
 :class:`~taems.model.TaskStructure` in one pass, with no parse tree in between.
 
-After building, the structure goes through ``taems.model.validate.validate`` when
-that module is present.
+After building, the structure goes through ``taems.model.validate.check``; its
+warnings join the reader's (``parse`` returns them, ``loads`` issues them).
 
 Examples
 --------
@@ -27,6 +27,7 @@ Examples
 from __future__ import annotations
 
 import os
+import sys
 import threading
 import warnings
 from collections.abc import Sequence
@@ -49,6 +50,8 @@ from taems.errors import (
 from taems.grammar.builder import Build, Builder
 from taems.grammar.lexer import Source, TaemsLexer
 from taems.model import TaskStructure
+from taems.model.validate import check
+from taems.model.validate import exception as validation_error
 
 __all__ = ["loads", "load", "parse", "read_text", "TaemsReadError", "grammar_text"]
 
@@ -170,14 +173,15 @@ def _run(
     structure = TaskStructure(
         forms=tuple(forms), version=build.version, comments=tuple(src.comments), filename=filename
     )
-    check = _validator() if validate else None
-    if check is not None:
-        try:
-            checked = check(structure)
-        except TaemsError as err:
-            return None, sorted([*diags, *err.diagnostics], key=sort_key), err
-        if isinstance(checked, TaskStructure):
-            structure = checked
+    if validate:
+        found = check(structure)
+        if found:
+            # Validation's warnings (W213, W214, W216, W217) are reported like the
+            # reader's, also when the structure is valid.
+            diags = sorted([*diags, *found], key=sort_key)
+            err = validation_error(found)
+            if err is not None:
+                return None, diags, err
     return structure, diags, None
 
 
@@ -189,27 +193,32 @@ def _exception(errors: list[Diagnostic]) -> TaemsError:
     return cls(first.message + more, span=first.span, code=first.code, diagnostics=errors)
 
 
-def _validator() -> Any:
-    try:
-        from taems.model.validate import validate
-    except ModuleNotFoundError as err:
-        if err.name != "taems.model.validate":
-            raise
-        return None
-    return validate
-
-
 def _finish(
     result: tuple[TaskStructure | None, list[Diagnostic], TaemsError | None],
 ) -> TaskStructure:
     structure, diags, exc = result
+    level = 0
     for d in diags:
         if d.severity == "warning":
-            warnings.warn(TaemsWarning(d), stacklevel=3)
+            level = level or _caller_level()
+            warnings.warn(TaemsWarning(d), stacklevel=level)
     if exc is not None:
         raise exc
     assert structure is not None
     return structure
+
+
+def _caller_level() -> int:
+    """The ``stacklevel`` of the first frame outside the ``taems`` package, so that a
+    warning points at the user's call of ``taems.loads``/``load``, whichever entry
+    point (``taems.api`` or this module) it went through."""
+    frame = sys._getframe(2)  # the caller of _finish: stacklevel 2
+    level = 2
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    while frame.f_back is not None and os.path.abspath(frame.f_code.co_filename).startswith(root + os.sep):
+        frame = frame.f_back
+        level += 1
+    return level
 
 
 def parse(

@@ -49,7 +49,7 @@ E207 densities of spec_method 'm1' sum to 0.5, not 1
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 
 from taems.diagnostics import sort_key
@@ -79,7 +79,7 @@ from taems.model.structure import (
     TaskStructure,
 )
 
-__all__ = ["CODES", "TOLERANCE", "check", "validate"]
+__all__ = ["CODES", "TOLERANCE", "check", "validate", "exception"]
 
 #: How far from 1 a sum of probabilities or densities may be (SPEC 1.1).
 TOLERANCE = 1e-6
@@ -648,10 +648,27 @@ def validate(structure: TaskStructure) -> TaskStructure:
         :class:`~taems.errors.CycleError`, :class:`~taems.errors.InvalidStructure`).
         ``diagnostics`` holds every error and warning, in source order.
     """
-    diagnostics = check(structure)
+    err = exception(check(structure))
+    if err is not None:
+        raise err
+    return structure
+
+
+def exception(diagnostics: Sequence[Diagnostic]) -> ValidationError | None:
+    """The exception :func:`validate` raises for the output of :func:`check`
+    (``None`` when it holds no error, only warnings).
+
+    Examples
+    --------
+    >>> from taems.model import Method, Outcome, TaskStructure
+    >>> ds = check(TaskStructure(forms=(Method("m", outcomes=(Outcome(density=2.0),)),)))
+    >>> err = exception(ds)
+    >>> type(err).__name__, err.code
+    ('BadDistribution', 'E207')
+    """
     errors = [d for d in diagnostics if d.severity == "error"]
     if not errors:
-        return structure
+        return None
     classes = {CODES[d.code][0] for d in errors}
     first = errors[0]
     if len(classes) == 1:
@@ -660,4 +677,4 @@ def validate(structure: TaskStructure) -> TaskStructure:
         cls, code = ValidationError, ValidationError.default_code
     more = len(errors) - 1
     message = first.message + (f" (and {more} more problem{'s' * (more > 1)})" if more else "")
-    raise cls(message, span=first.span, code=code, diagnostics=diagnostics)
+    return cls(message, span=first.span, code=code, diagnostics=list(diagnostics))

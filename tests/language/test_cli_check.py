@@ -114,3 +114,16 @@ def test_standard_input() -> None:
     )
     assert r.returncode == 1
     assert r.stdout.startswith("<stdin>:1:27: error: unknown QAF 'q_mn'")
+
+
+def test_validation_warnings_of_a_valid_file_are_reported() -> None:
+    """The cookbook is valid, but one task's window is empty along its path (W214)."""
+    cookbook = AISIM / "trunk/runFiles/cookbook.ctaems"
+    r = check(cookbook)
+    assert r.returncode == 0, r.stdout
+    warnings = [line for line in r.stdout.splitlines() if ": warning: " in line]
+    assert len(warnings) == 1
+    assert warnings[0].startswith(f"{cookbook}:539:1: warning: the time window of spec_task 'CTask3c'")
+    assert r.stderr.strip() == "checked 1 file: 0 errors, 1 warning"
+    objects = json.loads(check("--format", "json", cookbook).stdout)
+    assert [(o["line"], o["severity"], o["code"]) for o in objects] == [(539, "warning", "W214")]
