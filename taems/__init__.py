@@ -13,6 +13,7 @@ from taems.errors import (
     GraphvizNotFound,
     InvalidStructure,
     NoFeasibleSchedule,
+    RenderError,
     Span,
     TaemsError,
     TaemsSyntaxError,
@@ -68,6 +69,7 @@ __all__ = [
     "UnknownField",
     "InvalidStructure",
     "NoFeasibleSchedule",
+    "RenderError",
     "GraphvizNotFound",
 ]
 

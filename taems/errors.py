@@ -29,6 +29,7 @@ __all__ = [
     "UnknownField",
     "InvalidStructure",
     "NoFeasibleSchedule",
+    "RenderError",
     "GraphvizNotFound",
 ]
 
@@ -166,7 +167,13 @@ class NoFeasibleSchedule(TaemsError):
     default_code = "E300"
 
 
-class GraphvizNotFound(TaemsError, RuntimeError):
+class RenderError(TaemsError, RuntimeError):
+    """A picture could not be rendered: the layout engine failed (bad DOT, a crash, a timeout)."""
+
+    default_code = "E401"
+
+
+class GraphvizNotFound(RenderError):
     """No Graphviz layout engine could be found to render a picture."""
 
     default_code = "E400"

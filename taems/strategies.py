@@ -73,6 +73,7 @@ from taems.model import (
     Task,
     TaskStructure,
 )
+from taems.model.qaf import accumulate_numbers
 from taems.testing import AND_LIKE_QAFS as _AND_LIKE
 from taems.testing import SEQUENCE_QAFS as _SEQ
 from taems.testing import activation_times, effective_agent, schedule_problems
@@ -690,31 +691,11 @@ def _quality(
     if not kids:
         return 0.0, math.inf, -math.inf
     qs = [q * structure.node(k).weighting_factor for k, (q, _, _) in kids]
-    first = min(s for _, (_, s, _) in kids)
-    last = max(f for _, (_, _, f) in kids)
-    qaf = QAF_ALIASES.get(structure.task(label).qaf, structure.task(label).qaf)
-    if qaf in _SEQ:
-        in_order = all(a[1][2] <= b[1][1] + 1e-9 for a, b in zip(kids, kids[1:]))
-        if not (in_order and all(q > 0 for q in qs)):
-            return 0.0, first, last
-        qaf = {"q_seq_min": "q_min", "q_seq_max": "q_max", "q_seq_sum": "q_sum", "q_seq_last": "q_last"}[qaf]
-    if qaf == "q_min":
-        q = min(qs)
-    elif qaf == "q_max":
-        q = max(qs)
-    elif qaf == "q_sum":
-        q = sum(qs)
-    elif qaf == "q_sum_all":
-        q = sum(qs) if all(x > 0 for x in qs) else 0.0
-    elif qaf == "q_exactly_one":
-        positive = [x for x in qs if x > 0]
-        q = positive[0] if len(positive) == 1 else 0.0
-    elif qaf == "q_last":
-        done = [(f, x) for x, (_, (_, _, f)) in zip(qs, kids) if f > -math.inf]
-        q = max(done)[1] if done else 0.0
-    else:  # q_sync_sum: the children that start with the earliest one
-        q = sum(x for x, (_, (_, s, _)) in zip(qs, kids) if s == first)
-    return q, first, last
+    starts = [s for _, (_, s, _) in kids]
+    finishes = [f for _, (_, _, f) in kids]
+    ran = [not math.isinf(s) for s in starts]
+    q = accumulate_numbers(structure.task(label).qaf, qs, start=starts, finish=finishes, executed=ran)
+    return q, min(starts), max(finishes)
 
 
 # -- source text ----------------------------------------------------------------------------------

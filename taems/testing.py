@@ -62,12 +62,14 @@ from dataclasses import dataclass
 from typing import Any
 
 from taems.model import QAF_ALIASES, TaskStructure
+from taems.model.qaf import AND_LIKE
 
 __all__ = ["Problem", "check_schedule", "schedule_problems", "activation_times", "effective_agent"]
 
-#: QAFs whose task has quality only when every child has (SPEC 2: AND-like), and the
-#: sequence QAFs among them; taems.strategies builds its schedules with the same sets.
-AND_LIKE_QAFS = frozenset({"q_min", "q_sum_all", "q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"})
+#: QAFs whose task has quality only when every child has (SPEC 2: AND-like, the set
+#: :mod:`taems.model.qaf` defines), and the sequence QAFs among them;
+#: taems.strategies builds its schedules with the same sets.
+AND_LIKE_QAFS = AND_LIKE
 SEQUENCE_QAFS = frozenset({"q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"})
 
 

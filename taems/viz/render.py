@@ -21,7 +21,7 @@ import sysconfig
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from taems.errors import GraphvizNotFound, TaemsError
+from taems.errors import GraphvizNotFound, RenderError
 from taems.model import TaskStructure
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -39,12 +39,6 @@ NOT_FOUND_MESSAGE = (
     "(a self-contained build, no root needed) or `apt-get install graphviz`, or point "
     "TAEMS_DOT at a dot binary; DOT output (`taems render FILE -o OUT.dot`) needs neither"
 )
-
-
-class RenderError(TaemsError, RuntimeError):
-    """The layout engine ran but failed (bad DOT, a crash, a timeout)."""
-
-    default_code = "E401"
 
 
 def _which(name: str, path: str | None = None) -> str | None:

@@ -231,3 +231,12 @@ def test_environment_override_is_used_by_the_cli(
     out = tmp_path / "x.svg"
     assert main(["render", str(DOT_DATA / "choice.taems"), "-o", str(out)]) == 0
     assert out.read_bytes() == b"<svg/>\n"
+
+
+def test_render_errors_are_one_branch_of_the_exception_tree() -> None:
+    import taems.errors
+
+    assert taems.RenderError is RenderError is taems.errors.RenderError
+    assert issubclass(GraphvizNotFound, RenderError)
+    assert issubclass(RenderError, taems.TaemsError) and issubclass(RenderError, RuntimeError)
+    assert (GraphvizNotFound("x").code, RenderError("x").code) == ("E400", "E401")

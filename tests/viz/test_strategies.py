@@ -108,11 +108,15 @@ QUIET = settings(database=None, max_examples=300, phases=[Phase.generate, Phase.
                  suppress_health_check=list(HealthCheck))
 
 
-def _collect(strategy: st.SearchStrategy[object], probe: object, n: int = 40) -> set[object]:
-    """What ``probe(value)`` returns, united over ``n`` drawn values (no shrinking)."""
+def _collect(strategy: st.SearchStrategy[object], probe: object, n: int = 100) -> set[object]:
+    """What ``probe(value)`` returns, united over ``n`` drawn values (no shrinking).
+
+    Derandomized: the same ``n`` values are drawn on every run, so a test built on it
+    does not depend on Hypothesis's luck."""
     seen: set[object] = set()
 
-    @settings(max_examples=n, database=None, deadline=None, suppress_health_check=list(HealthCheck))
+    @settings(max_examples=n, database=None, deadline=None, derandomize=True,
+              suppress_health_check=list(HealthCheck))
     @given(strategy)
     def run(value: object) -> None:
         seen.update(probe(value))  # type: ignore[operator]
@@ -121,12 +125,38 @@ def _collect(strategy: st.SearchStrategy[object], probe: object, n: int = 40) ->
     return seen
 
 
+def _every_dialect_structure() -> TaskStructure:
+    """A structure whose text can show every dialect variation: q_min and q_max tasks,
+    label lists of two, a certain enables delay, a consumes relation."""
+    from taems.model import NLE, Distribution, Outcome, Resource
+
+    def method(label: str, parent: str) -> Method:
+        return Method(label, agent="A0", supertasks=(parent,),
+                      outcomes=(Outcome.certain(quality=2, duration=1),))
+
+    return TaskStructure(forms=(
+        Task("T", qaf="q_min", subtasks=("U", "M2")),
+        Task("U", qaf="q_max", supertasks=("T",), subtasks=("M0", "M1")),
+        method("M0", "U"), method("M1", "U"), method("M2", "T"),
+        Resource("R"),
+        NLE("enables", "E0", "M0", "M2", delay=Distribution.point(1)),
+        NLE("consumes", "C0", "M1", "R", amount=Distribution.point(1), model="per_time_unit"),
+    ), version="V2_0")
+
+
 def test_texts_show_comments_and_dialects() -> None:
     pieces = (";;", "%", r"\bq_and\b", r"\bq_or\b", "spec_uses", ", ", r"\(delay\s+[\d.]+\)")
-    strategy = taems_texts(task_structures(min_resources=1, nle_kinds=("consumes", "enables"),
-                                           qafs=st.sampled_from(["q_min", "q_max"])))
-    found = _collect(strategy, lambda text: {p for p in pieces if re.search(p, text)})
+    s = _every_dialect_structure()
+    assert check(s) == []
+    found = _collect(taems_texts(st.just(s)), lambda text: {p for p in pieces if re.search(p, text)})
     assert found == set(pieces)
+
+
+def test_texts_without_comments_or_dialects_are_plain() -> None:
+    s = _every_dialect_structure()
+    plain = _collect(taems_texts(st.just(s), comments=False, dialects=False),
+                     lambda text: {p for p in (";", "%", "q_and", "q_or", "spec_uses", ", ") if p in text})
+    assert plain == set()
 
 
 @FAST
@@ -224,4 +254,4 @@ def test_tasks_list_their_children_and_children_name_their_parent(s: TaskStructu
 
 def test_every_kind_can_be_drawn() -> None:
     strategy = task_structures(min_resources=1, max_nles=12)
-    assert _collect(strategy, lambda s: {n.kind for n in s.nles}) == set(NLE_KINDS)
+    assert _collect(strategy, lambda s: {n.kind for n in s.nles}, n=40) == set(NLE_KINDS)

@@ -6,7 +6,7 @@ import math
 from dataclasses import replace
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
 import taems
@@ -154,7 +154,9 @@ def test_moving_a_method_onto_another_of_its_agent_is_caught(data: st.DataObject
     "T0 (q_max, deadline 1) with M0 and M1 both of duration 1 on one agent it runs M1 from 1 to 2 "
     "instead of dropping it",
 )
-@FAST
+# no shrinking: while the scheduler fails, shrinking the expected failure costs half a minute
+@settings(max_examples=60, deadline=None, database=None, phases=[Phase.generate],
+          suppress_health_check=[HealthCheck.too_slow])
 @given(st.data())
 def test_the_library_scheduler_passes_the_checks(data: st.DataObject) -> None:
     from taems.dtc import schedule
