@@ -56,6 +56,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 from taems.errors import InvalidStructure, Span, TaemsError
+from taems.grammar.builder import FLOAT_TYPES, INT_TYPES  # the reader's type tags, re-exported
 from taems.model import (
     NLE,
     QAF_ALIASES,
@@ -94,9 +95,6 @@ __all__ = [
 INDENT = "  "
 #: A nested list of an unknown form or attribute is kept on one line up to this width.
 LINE_WIDTH = 72
-#: Attribute type tags whose numbers the reader stores as ``int`` / ``float``.
-INT_TYPES = frozenset({"Integer", "Long", "Short", "Int", "int", "long"})
-FLOAT_TYPES = frozenset({"Float", "Double", "float", "double"})
 
 # An atom the reader gives back unchanged (taems/grammar/lexer.py): no whitespace,
 # parenthesis, quote, ';' or control character, no '%' first (a comment) and no ','
@@ -304,6 +302,7 @@ def _outcome(o: Outcome, unnamed: bool) -> _Block:
     block.line("duration_distribution", distribution(o.duration))
     if o.cost != _ZERO:
         block.line("cost_distribution", distribution(o.cost))
+    _attributes(block, o.attributes)  # the outcome's own unknown fields, in place
     return block
 
 
@@ -398,6 +397,7 @@ def _criteria(c: Criteria) -> _Block:
     # Sliders keep their stored order: it is part of the model's value.
     for name, x in c.sliders:
         b.line(head(name, "slider name"), number(x))
+    _attributes(b, c.attributes)
     return b
 
 

@@ -64,6 +64,8 @@ __all__ = [
     "GENERATOR_KEYS",
     "CRITERIA_SLIDERS",
     "NLE_MODELS",
+    "INT_TYPES",
+    "FLOAT_TYPES",
     "CODES",
     "suggest",
 ]
@@ -119,8 +121,10 @@ _PROB_TOL = 1e-6
 _ZERO = Distribution.point(0.0)
 # Token types that are parenthesised lists (fields); the rest are atoms and strings.
 _FIELD_TYPES = frozenset({"LEAF", "OPEN", "GROUP"})
-_INT_TYPES = frozenset({"Integer", "Long", "Short", "Int", "int", "long"})
-_FLOAT_TYPES = frozenset({"Float", "Double", "float", "double"})
+#: Attribute type tags whose numbers are stored as ``int`` / ``float`` (the writer
+#: uses the same tables, so a typed number re-reads as what it holds).
+INT_TYPES = frozenset({"Integer", "Long", "Short", "Int", "int", "long"})
+FLOAT_TYPES = frozenset({"Float", "Double", "float", "double"})
 
 
 def suggest(name: str, candidates: Sequence[str], cutoff: float = 0.7) -> str | None:
@@ -228,10 +232,14 @@ _COMMITMENT = {
 _AGENT = {"label": ("label", "label"), "spec_attributes": ("attributes", "attributes")}
 _OUTCOME = {
     "density": ("density", "number"),
+    "spec_attributes": ("attributes", "attributes"),
     "quality_distribution": ("quality", "distribution"),
     "duration_distribution": ("duration", "distribution"),
     "cost_distribution": ("cost", "distribution"),
 }
+
+# What a criteria form's unknown field is compared with for a "did you mean".
+_CRITERIA_FIELDS: dict[str, Any] = dict.fromkeys(("label", *CRITERIA_SLIDERS, "spec_attributes"))
 
 _KNOWN_FORM_NAMES = sorted(KNOWN_FORMS | {"spec_attributes"})
 _QAF_NAMES = sorted(set(QAFS) | set(QAF_ALIASES))
@@ -247,7 +255,6 @@ class Build:
         self.version: str | None = None
         self._version_tok: Tok | None = None
         self._dist_cache: dict[str, Distribution] = {}
-        self._extra: list[Attribute] = []  # attributes found inside outcomes
 
     # -- diagnostics -------------------------------------------------------------------
     def span(self, tok: Tok) -> Span:
@@ -510,9 +517,9 @@ class Build:
     def _typed(self, typ: str, v: Any) -> Value:
         value = self.generic(v)
         if isinstance(value, (int, float)) and not isinstance(value, bool):
-            if typ in _FLOAT_TYPES:
+            if typ in FLOAT_TYPES:
                 return float(value)
-            if typ in _INT_TYPES and float(value).is_integer() and not math.isinf(value):
+            if typ in INT_TYPES and float(value).is_integer() and not math.isinf(value):
                 return int(value)
         return value
 
@@ -556,7 +563,9 @@ class Build:
         return tuple(out)
 
     def _outcome(self, form: Tok, tok: Tok, name: str, unnamed: bool, single: bool) -> Outcome:
-        kw, _ = self.fields(form, tok, _OUTCOME_T, inside=f"outcome {name} of ")
+        kw, attrs = self.fields(form, tok, _OUTCOME_T, inside=f"outcome {name} of ")
+        if attrs:
+            kw["attributes"] = tuple(attrs)
         if "density" not in kw:
             if not single:
                 self.error(
@@ -670,13 +679,8 @@ class Build:
                 return table[target]
         vals = self.values(it)
         value: Value = self.generic(vals[0]) if len(vals) == 1 else tuple(self.generic(v) for v in vals)
-        attr = Attribute(name, value, span=self.span(it))
-        if inside:
-            self._extra.append(attr)
-            kept = "kept as an attribute of the method"
-        else:
-            attrs.append(attr)
-            kept = "kept as an attribute"
+        attrs.append(Attribute(name, value, span=self.span(it)))
+        kept = "kept as an attribute of the outcome" if inside else "kept as an attribute"
         if name in GENERATOR_KEYS:  # lenient, with no standard field to map it to
             self.warning("W203", f"'{name}' in {where} {kept} (lenient)", self.head_span(it))
             return None
@@ -701,9 +705,7 @@ class Build:
 
     def _kw(self, tok: Tok, table: dict[str, tuple[str, Any]], *required: str) -> dict[str, Any]:
         """The keyword arguments of a form's model class, ``attributes`` included."""
-        self._extra = []
         kw, attrs = self.fields(tok, tok, table)
-        attrs.extend(self._extra)
         self.require(tok, kw, attrs, *required)
         if attrs:
             kw["attributes"] = tuple(attrs)
@@ -794,7 +796,11 @@ class Build:
         return Agent(span=self.span(tok), **kw)
 
     def b_criteria(self, tok: Tok) -> Criteria:
+        """Sliders in source order; ``spec_attributes`` and unknown fields whose value is
+        not one number are kept as attributes (SPEC 7), an unknown numeric field as a
+        slider (W205)."""
         sliders: list[tuple[str, float]] = []
+        attrs: list[Attribute] = []
         label = None
         seen: dict[str, Tok] = {}
         failed = False
@@ -824,6 +830,12 @@ class Build:
                 if name == "label":
                     label = self.read_label(tok, it)
                     continue
+                if name == "spec_attributes":
+                    attrs.extend(self.read_attributes(tok, it))
+                    continue
+                if name not in CRITERIA_SLIDERS and not self._one_number(it):
+                    self.unknown_field(tok, it, _CRITERIA_FIELDS, attrs, "")
+                    continue
                 x = self.read_number(tok, it)
             except _Bad:
                 failed = True
@@ -838,7 +850,11 @@ class Build:
             sliders.append((name, x))
         if failed:
             raise _Bad
-        return Criteria(tuple(sliders), label, span=self.span(tok))
+        return Criteria(tuple(sliders), label, tuple(attrs), span=self.span(tok))
+
+    def _one_number(self, field: Tok) -> bool:
+        vals = self.values(field)
+        return len(vals) == 1 and isinstance(vals[0], str) and _NUMBER.fullmatch(vals[0]) is not None
 
 
 def _named(v: Any) -> Any:

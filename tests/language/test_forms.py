@@ -238,11 +238,32 @@ def test_unknown_field_is_kept_as_attribute_with_a_warning_in_both_modes() -> No
         assert warns == ["W202", "W202"]
 
 
-def test_unknown_outcome_field_moves_to_the_method() -> None:
+def test_unknown_outcome_field_stays_in_the_outcome() -> None:
     s, warns = read(
-        "(spec_method (label m) (outcomes (o (density 1) (quality_distribution 1 1) (bonus 3))))"
+        "(spec_method (label m) (outcomes (o (density 1) (quality_distribution 1 1) (bonus 3))"
+        " (p (density 0) (spec_attributes (w Float 2)))))"
     )
-    assert s.method("m").attribute("bonus") == 3 and warns == ["W202"]
+    m = s.method("m")
+    assert m.attributes == () and warns == ["W202"]
+    assert m.outcomes[0].attributes == (Attribute("bonus", 3),)
+    assert m.outcomes[1].attributes == (Attribute("w", 2.0, "Float"),)
+
+
+def test_unknown_criteria_fields_are_kept_as_attributes_with_a_warning() -> None:
+    for lenient in (False, True):
+        s, warns = read(
+            '(spec_evaluation_criteria (goodness_quality_slider 0.6) (mode fast) (note "a b" 2)'
+            " (bonus_slider 3) (spec_attributes (owner A)))",
+            lenient=lenient,
+        )
+        c = s.criteria
+        assert c.sliders == (("goodness_quality_slider", 0.6), ("bonus_slider", 3.0))
+        assert c.attributes == (
+            Attribute("mode", Symbol("fast")),
+            Attribute("note", ("a b", 2)),
+            Attribute("owner", Symbol("A")),
+        )
+        assert warns == ["W202", "W202", "W205"]
 
 
 def test_unknown_spec_form_warns_in_both_modes() -> None:

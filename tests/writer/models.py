@@ -101,6 +101,7 @@ def outcomes(draw: st.DrawFn) -> tuple[Outcome, ...]:
                 quality=draw(distributions()),
                 duration=draw(distributions(nonnegative)),
                 cost=draw(st.one_of(st.just(Distribution.point(0.0)), distributions())),
+                attributes=draw(st.one_of(st.just(()), attributes())),
             )
         )
     return tuple(out)
@@ -254,6 +255,7 @@ def task_structures(draw: st.DrawFn, max_nodes: int = 8) -> TaskStructure:
             Criteria(
                 tuple((s, draw(nonnegative)) for s in sliders),
                 label=draw(st.one_of(st.none(), labels)),
+                attributes=draw(st.one_of(st.just(()), attributes())),
             )
         )
     if draw(st.booleans()):

@@ -169,10 +169,11 @@ def test_attribute_values_keep_their_python_type() -> None:
     assert "(color Vector 0,128,255)" in out
 
 
-def test_type_tags_match_the_readers() -> None:
+def test_type_tags_are_the_readers() -> None:
     from taems.grammar import builder
 
-    assert INT_TYPES == builder._INT_TYPES and FLOAT_TYPES == builder._FLOAT_TYPES
+    assert INT_TYPES is builder.INT_TYPES and FLOAT_TYPES is builder.FLOAT_TYPES
+    assert "Integer" in INT_TYPES and "Double" in FLOAT_TYPES and not INT_TYPES & FLOAT_TYPES
 
 
 def test_names_that_cannot_be_written_are_an_error_not_bad_text() -> None:
@@ -261,3 +262,26 @@ def test_comments_before_the_version_stay_on_top() -> None:
 def test_empty_structure_is_empty_text() -> None:
     assert dumps(TaskStructure()) == ""
     assert dumps(TaskStructure(version="V2_0")) == '(spec_version "V2_0")\n'
+
+
+def test_outcome_and_criteria_attributes_are_written_in_place() -> None:
+    text = """(spec_method (label m) (agent A)
+  (outcomes (o (density 1) (quality_distribution 1 1)
+    ; why the bonus
+    (bonus 3))))
+(spec_evaluation_criteria (goodness_quality_slider 0.6) (mode fast))
+"""
+    s = quiet(taems.loads, text)
+    out = dumps(s)
+    assert quiet(taems.loads, out) == s
+    outcome_block = out[out.index("    (o\n") : out.index("\n  )\n)")]
+    assert "(spec_attributes\n        (bonus 3)\n      )" in outcome_block
+    criteria_block = out[out.index("(spec_evaluation_criteria") :]
+    assert "(spec_attributes\n    (mode fast)\n  )" in criteria_block
+    formatted = quiet(format_text, text)
+    assert "      (spec_attributes\n        ; why the bonus\n        (bonus 3)\n" in formatted
+    assert quiet(format_text, formatted) == formatted
+    # the canonical text re-reads without a warning: the fields are spec_attributes now
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", TaemsWarning)
+        assert taems.loads(out) == s
