@@ -377,10 +377,11 @@ def _commitment(c: Commitment) -> _Block:
     b = _Block("spec_commitment", span=c.span)
     b.line("label", symbol(c.label))
     b.line("type", symbol(c.type))
-    for name in ("from_agent", "to_agent", "task"):
+    for name in ("from_agent", "to_agent"):
         x = getattr(c, name)
         if x is not None:
             b.line(name, symbol(x))
+    b.labels("task", c.tasks)
     b.maybe("importance", c.importance)
     b.maybe("minimum_quality", c.minimum_quality)
     _window(b, c)

@@ -220,7 +220,7 @@ _COMMITMENT = {
     "type": ("type", "symbol"),
     "from_agent": ("from_agent", "label"),
     "to_agent": ("to_agent", "label"),
-    "task": ("task", "label"),
+    "task": ("tasks", "tasks"),
     "importance": ("importance", "number"),
     "minimum_quality": ("minimum_quality", "number"),
     "earliest_start_time": ("earliest_start_time", "number"),
@@ -370,6 +370,17 @@ class Build:
         if bad:
             raise _Bad
         return tuple(out)
+
+    def read_tasks(self, form: Tok, field: Tok) -> tuple[str, ...]:
+        """A commitment's ``(task A [B ...])``: one label or several."""
+        labels = self.read_labels(form, field)
+        if not labels:
+            self.error(
+                "E110", f"({field.head} ...) in {self.where(form)} takes a label, got nothing",
+                self.span(field),
+            )
+            raise _Bad
+        return labels
 
     def read_number(self, form: Tok, field: Tok) -> float:
         if field.type == "LEAF":  # the common case, without building a list

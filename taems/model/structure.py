@@ -27,7 +27,7 @@ from dataclasses import dataclass, field, replace
 from functools import cached_property
 from typing import TYPE_CHECKING, Literal, Union
 
-from taems.errors import Span
+from taems.errors import InvalidStructure, Span
 from taems.model.distribution import Distribution
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -244,7 +244,17 @@ class Resource:
 
 @dataclass(frozen=True)
 class Commitment:
-    """A ``spec_commitment``: a promise from one agent to another about a task."""
+    """A ``spec_commitment``: a promise from one agent to another about one or more tasks.
+
+    ``tasks`` holds every label of the ``(task ...)`` field, in order; ``task`` is the
+    first of them (``None`` when there is none), kept for code written for one task.
+    Give either one (the other is filled in) or both consistently:
+
+    >>> Commitment("c", task="T").tasks, Commitment("c", tasks=("T", "U")).task
+    (('T',), 'T')
+    >>> Commitment("c", task="T") == Commitment("c", tasks=("T",))
+    True
+    """
 
     label: str
     type: str = "do"
@@ -258,7 +268,22 @@ class Commitment:
     dont_interval_start: float | None = None
     dont_interval_end: float | None = None
     attributes: tuple[Attribute, ...] = ()
+    tasks: tuple[str, ...] = ()
     span: Span | None = field(default=None, compare=False, repr=False)
+
+    def __post_init__(self) -> None:
+        tasks = tuple(self.tasks)
+        if not tasks:
+            tasks = () if self.task is None else (self.task,)
+        elif self.task is None:
+            object.__setattr__(self, "task", tasks[0])
+        elif self.task != tasks[0]:
+            raise InvalidStructure(
+                f"commitment {self.label!r}: task {self.task!r} is not the first of tasks"
+                f" {tasks!r}; give one of the two, or both consistently",
+                code="E218",
+            )
+        object.__setattr__(self, "tasks", tasks)
 
 
 @dataclass(frozen=True)

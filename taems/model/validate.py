@@ -302,8 +302,9 @@ def _names(s: TaskStructure, r: _Report, nodes: dict[str, Form]) -> None:
                     f"{', '.join(_COMMITMENT_TYPES)})",
                     f.span,
                 )
-            if f.task is not None and f.task not in nodes:
-                r.error("E201", f"undefined label '{f.task}' in task of {_what(f)}", f.span)
+            for x in f.tasks:
+                if x not in nodes:
+                    r.error("E201", f"undefined label '{x}' in task of {_what(f)}", f.span)
 
 
 def _agents(s: TaskStructure, r: _Report, nodes: dict[str, Form]) -> None:

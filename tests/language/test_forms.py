@@ -432,3 +432,29 @@ def test_quoted_outcome_and_attribute_names() -> None:
     m = s.method("m")
     assert [o.name for o in m.outcomes] == ["two words", "12"] and warns == []
     assert m.attributes == (Attribute("my key", 1), Attribute("7", Symbol("x")))
+
+
+def test_commitment_naming_several_tasks() -> None:
+    text = """(spec_task_group (label G) (subtasks T U) (qaf q_sum))
+(spec_task (label T) (qaf q_sum)) (spec_task (label U) (qaf q_sum))
+(spec_commitment (label c) (type do) (task T, U))"""
+    s, warns = read(text)
+    (c,) = s.commitments
+    assert (c.task, c.tasks, warns) == ("T", ("T", "U"), [])
+    assert c == Commitment("c", tasks=("T", "U"))
+    assert taems.loads(taems.dumps(s)) == s and "(task T U)" in taems.dumps(s)
+    _, diagnostics = parse(text.replace("(task T, U)", "(task T V W)"))
+    assert [(d.code, d.message) for d in diagnostics] == [
+        ("E201", "undefined label 'V' in task of spec_commitment 'c'"),
+        ("E201", "undefined label 'W' in task of spec_commitment 'c'"),
+    ]
+    (err,) = errors_of(text.replace("(task T, U)", "(task)"))
+    assert err.code == "E110" and "takes a label, got nothing" in err.message
+
+
+def test_commitment_task_and_tasks_stay_consistent() -> None:
+    one = Commitment("c", task="T")
+    assert one.tasks == ("T",) and Commitment("c").tasks == () and Commitment("c").task is None
+    assert Commitment("c", task="T", tasks=("T", "U")).tasks == ("T", "U")
+    with pytest.raises(taems.errors.InvalidStructure, match="not the first of tasks"):
+        Commitment("c", task="U", tasks=("T", "U"))

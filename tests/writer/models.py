@@ -225,7 +225,7 @@ def task_structures(draw: st.DrawFn, max_nodes: int = 8) -> TaskStructure:
                 type=draw(st.sampled_from(["do", "dont", "deadline"])),
                 from_agent=agents[0] if agents else None,
                 to_agent=agents[-1] if agents else None,
-                task=draw(st.sampled_from(all_nodes)),
+                tasks=tuple(draw(st.lists(st.sampled_from(all_nodes), min_size=1, max_size=3, unique=True))),
                 importance=draw(st.one_of(st.none(), nonnegative)),
                 minimum_quality=draw(st.one_of(st.none(), nonnegative)),
                 earliest_start_time=draw(st.one_of(st.none(), times)),
