@@ -35,6 +35,16 @@ def find_scenario(name: str, log_path: Path) -> Path | None:
     return None
 
 
+def _check_screenshot_choice(log: Any, cycle: int | None, select: int | None) -> None:
+    """The screenshot's cycle is one the log holds and its human one the log names."""
+    from rcrs_adapter.viz.scene import LogError
+
+    if cycle is not None and not 0 <= cycle <= log.last_cycle:
+        raise LogError(f"{log.path}: no cycle {cycle} (the log holds 0..{log.last_cycle})")
+    if select is not None and select not in log.kinds():
+        raise LogError(f"{log.path}: --select {select}: the log has no human with that id")
+
+
 def add_parser(subparsers: Any) -> None:
     parser = subparsers.add_parser("replay", help="write a self-contained HTML replay of a run log",
                                    description=__doc__.split("\n\n")[0])
@@ -55,8 +65,13 @@ def run(args: argparse.Namespace) -> int:
     from rcrs_adapter.viz.replay import write_replay
     from rcrs_adapter.viz.scene import read_run_log
 
+    if args.screenshot is None and (args.cycle is not None or args.select is not None):
+        print("rcrs replay: error: --cycle and --select choose what --screenshot shows: give --screenshot PNG",
+              file=sys.stderr)
+        return 2
     try:
         log = read_run_log(args.log)
+        _check_screenshot_choice(log, args.cycle, args.select)
         scenario_path = args.scenario
         if scenario_path is None:
             name = str(log.header.get("scenario", ""))

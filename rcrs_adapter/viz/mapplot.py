@@ -191,6 +191,9 @@ def save_figure(fig: Any, out: str | PathLike[str], *, dpi: int = 150) -> Path:
 
     out = Path(out)
     metadata = {"Date": None} if out.suffix.lower() in (".svg", ".pdf") else {"Software": None}
-    with matplotlib.rc_context({"svg.hashsalt": "rcrs"}):
-        fig.savefig(out, dpi=dpi, metadata=metadata)
+    try:
+        with matplotlib.rc_context({"svg.hashsalt": "rcrs"}):
+            fig.savefig(out, dpi=dpi, metadata=metadata)
+    except OSError as err:
+        raise OSError(f"cannot write {out}: {err.strerror or err}") from None
     return out

@@ -87,6 +87,21 @@ def metric_value(row: Mapping[str, Any], metric: str) -> Any:
     return value
 
 
+def _numeric_paths(row: Mapping[str, Any], prefix: str = "") -> list[str]:
+    """The dotted paths of a row's numbers (or nulls), nested tables included.
+
+    >>> _numeric_paths({"score": 1.5, "agents": "x", "milestones": {"first": 3, "last": None}})
+    ['score', 'milestones.first', 'milestones.last']
+    """
+    out: list[str] = []
+    for k, v in row.items():
+        if isinstance(v, Mapping):
+            out += _numeric_paths(v, f"{prefix}{k}.")
+        elif v is None or (isinstance(v, (int, float)) and not isinstance(v, bool)):
+            out.append(f"{prefix}{k}")
+    return out
+
+
 def _group_name(row: Mapping[str, Any]) -> str:
     name = str(row.get("scenario", "?"))
     configuration = str(row.get("configuration") or "")
@@ -122,8 +137,7 @@ def group_metric(rows: Iterable[Mapping[str, Any]], metric: str = "score_paper")
     if not values:
         raise PlotError("no rows to plot")
     if not seen_metric:
-        known = sorted({k for row in rows for k, v in row.items() if isinstance(v, (int, float, dict))}) \
-            if isinstance(rows, Sequence) else []
+        known = sorted({k for row in rows for k in _numeric_paths(row)}) if isinstance(rows, Sequence) else []
         hint = f" (numeric keys: {', '.join(known)})" if known else ""
         raise PlotError(f"no row has the metric {metric!r}{hint}")
     return [MetricGroup(g, a, tuple(v), missing[(g, a)]) for (g, a), v in values.items()]

@@ -156,5 +156,9 @@ def replay_html(data: dict[str, Any]) -> str:
 def write_replay(scenario: Any, log: RunRecord, out: str | PathLike[str]) -> Path:
     """Write the replay of ``log`` (a run on ``scenario``) to ``out``."""
     out = Path(out)
-    out.write_text(replay_html(replay_data(scenario, log)), encoding="utf-8")
+    page = replay_html(replay_data(scenario, log))
+    try:
+        out.write_text(page, encoding="utf-8")
+    except OSError as err:
+        raise OSError(f"cannot write {out}: {err.strerror or err}") from None
     return out

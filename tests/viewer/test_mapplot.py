@@ -109,6 +109,9 @@ def test_render_errors(recorded_run, tmp_path: Path, capsys: pytest.CaptureFixtu
     assert f"no cycle 999 (the log holds 0..{CYCLES})" in capsys.readouterr().err
     assert main(["render", str(tmp_path / "nowhere"), "-o", str(tmp_path / "m.png")]) == 1
     assert capsys.readouterr().err.startswith("rcrs render: error: ")
+    blocked = tmp_path / "missing-dir" / "m.png"
+    assert main(["render", str(SCENARIO), "--log", str(recorded_run.log_path), "-o", str(blocked)]) == 1
+    assert capsys.readouterr().err == f"rcrs render: error: cannot write {blocked}: No such file or directory\n"
     with pytest.raises(SystemExit) as exit_:
         main(["render", test_map])
     assert exit_.value.code == 2

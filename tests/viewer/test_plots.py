@@ -65,8 +65,11 @@ def test_bars_stand_at_the_means_with_the_intervals(rows) -> None:
 
 
 def test_missing_metric_and_bad_values() -> None:
-    with pytest.raises(PlotError, match="no row has the metric 'nope'"):
-        group_metric([{"scenario": "s", "agents": "a", "score_paper": 1.0}], "nope")
+    with pytest.raises(PlotError, match="no row has the metric 'nope'") as info:
+        group_metric([{"scenario": "s", "agents": "a", "score_paper": 1.0,
+                       "milestones": {"first_rescue": None}, "overrides": {"clear.rate": "20"}}], "nope")
+    # the hint names what --metric accepts: numbers, by dotted path into tables
+    assert str(info.value).endswith("(numeric keys: milestones.first_rescue, score_paper)")
     with pytest.raises(PlotError, match="not a number"):
         group_metric([{"scenario": "s", "agents": "a", "score_paper": "high"}])
     with pytest.raises(PlotError, match="no rows"):

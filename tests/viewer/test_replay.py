@@ -96,6 +96,25 @@ def test_cli_errors(recorded_run, tmp_path: Path, monkeypatch: pytest.MonkeyPatc
     assert exit_.value.code == 2
 
 
+def test_cli_screenshot_choices_and_unwritable_output(recorded_run, tmp_path: Path,
+                                                     capsys: pytest.CaptureFixture[str]) -> None:
+    """A screenshot's cycle and human are checked against the log before any browser
+    starts; an output that cannot be written is one line naming it."""
+    log, out = str(recorded_run.log_path), str(tmp_path / "r.html")
+    shot = ["--scenario", str(SCENARIO), "-o", out, "--screenshot", str(tmp_path / "s.png")]
+    assert main(["replay", log, *shot, "--cycle", str(CYCLES + 1)]) == 1
+    assert f"no cycle {CYCLES + 1} (the log holds 0..{CYCLES})" in capsys.readouterr().err
+    assert main(["replay", log, *shot, "--select", "987654"]) == 1
+    assert "--select 987654: the log has no human with that id" in capsys.readouterr().err
+    assert not (tmp_path / "s.png").exists() and not (tmp_path / "r.html").exists()
+    assert main(["replay", log, "--scenario", str(SCENARIO), "-o", out, "--cycle", "3"]) == 2
+    assert "give --screenshot PNG" in capsys.readouterr().err
+    blocked = tmp_path / "missing-dir" / "r.html"
+    assert main(["replay", log, "--scenario", str(SCENARIO), "-o", str(blocked)]) == 1
+    err = capsys.readouterr().err
+    assert err == f"rcrs replay: error: cannot write {blocked}: No such file or directory\n"
+
+
 def test_the_viewer_assets_are_package_data() -> None:
     """replay.html and replay.js must ship in the wheel: every file of the viz
     package that is not Python matches one of pyproject's package-data globs."""
