@@ -39,9 +39,17 @@ def run(args: argparse.Namespace) -> int:
     if bad_output("plot", out):
         return 2
     try:
-        save_metric_plot(read_rows(args.rows), out, args.metric, dpi=args.dpi, title=args.title)
+        rows = read_rows(args.rows)
     except (PlotError, OSError) as err:
         print(f"rcrs plot: error: {args.rows}: {err}" if not str(err).startswith(str(args.rows)) else
               f"rcrs plot: error: {err}", file=sys.stderr)
+        return 1
+    try:
+        save_metric_plot(rows, out, args.metric, dpi=args.dpi, title=args.title)
+    except PlotError as err:
+        print(f"rcrs plot: error: {args.rows}: {err}", file=sys.stderr)
+        return 1
+    except OSError as err:  # the figure could not be written: its own name is in the message
+        print(f"rcrs plot: error: {err}", file=sys.stderr)
         return 1
     return 0

@@ -94,3 +94,7 @@ def test_cli(rows, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["plot", str(bad), "-o", str(out)]) == 1
     assert f"{bad}:2: not a JSON line" in capsys.readouterr().err
     assert main(["plot", str(path), "-o", str(tmp_path / "fig.bmp")]) == 2
+    assert "the name must end in .png, .svg, .pdf" in capsys.readouterr().err
+    blocked = tmp_path / "missing-dir" / "fig.png"
+    assert main(["plot", str(path), "-o", str(blocked)]) == 1
+    assert capsys.readouterr().err == f"rcrs plot: error: cannot write {blocked}: No such file or directory\n"
