@@ -12,6 +12,8 @@ What the picture shows:
 - resources as cylinders;
 - subtask links as grey lines, NLEs as coloured labelled arrows, one colour and line
   style per kind (:data:`taems.viz.style.NLE_STYLES`);
+- commitments as a line on each committed task; commitments and the evaluation
+  criteria also in the legend;
 - a legend (one node, class ``taems-legend``) naming the agents' colours and the
   relation kinds that occur;
 - with ``schedule=``: chosen methods in bold with their order and start/finish
@@ -42,7 +44,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from typing import TYPE_CHECKING
 
-from taems.model import NLE, Method, Resource, Task, TaskStructure
+from taems.model import NLE, Commitment, Method, Resource, Task, TaskStructure
 from taems.viz.style import (
     NLE_STYLES,
     NO_AGENT_COLOUR,
@@ -265,6 +267,10 @@ def to_dot(
         + ";"
     )
 
+    committed: dict[str, list[Commitment]] = {}
+    for c in structure.commitments:
+        for label in c.tasks:
+            committed.setdefault(label, []).append(c)
     for t in tasks:
         lines = [_html(t.label), _html(t.qaf)]
         window = fmt_window(t.earliest_start_time, t.deadline)
@@ -272,6 +278,7 @@ def to_dot(
             lines.append(_html(window))
         if t.agent:
             lines.append(_html(f"agent {t.agent}"))
+        lines.extend(_html(_commitment_text(c, with_task=False)) for c in committed.get(t.label, ()))
         attrs = {
             # children in subtask order, whatever the NLEs would prefer
             "ordering": "out",
@@ -300,6 +307,7 @@ def to_dot(
         if window:
             lines.append(_html(window))
         lines.append(_html(f"agent {m.agent}" if m.agent else "no agent"))
+        lines.extend(_html(_commitment_text(c, with_task=False)) for c in committed.get(m.label, ()))
         attrs = {
             "class": "taems-method",
             "fillcolor": fill,
@@ -449,6 +457,17 @@ def _legend(
     rows.append('<tr><td colspan="2" align="left">box: task and its QAF</td></tr>')
     what = "Q D C distributions" if distributions else "expected Q D C"
     rows.append(f'<tr><td colspan="2" align="left">rounded: method, {what}</td></tr>')
+    shown = {t.label for t in tasks} | {m.label for m in methods}
+    for c in structure.commitments:
+        if any(label in shown for label in c.tasks):
+            head, _, rest = _commitment_text(c, with_task=True).partition(", ")
+            rows.append(f'<tr><td colspan="2" align="left">{_html(head)}<br align="left"/>'
+                        f'  {_html(rest)}<br align="left"/></td></tr>')
+    if structure.criteria is not None and structure.criteria.sliders:
+        crit = structure.criteria
+        sliders = ", ".join(f"{_slider_name(k)} {fmt_number(v)}" for k, v in crit.sliders)
+        name = f"criteria {crit.label}" if crit.label else "criteria"
+        rows.append(f'<tr><td colspan="2" align="left">{_html(f"{name}: {sliders}")}</td></tr>')
     for kind in NLE_STYLES:
         if any(n.kind == kind for n in nles):
             st = NLE_STYLES[kind]
@@ -459,6 +478,42 @@ def _legend(
     attrs = {"class": LEGEND_CLASS, "fontsize": "11", "id": "legend", "label": table,
              "shape": "box", "style": "rounded", "color": "#c0c0c0"}
     return f"  {quote('taems legend')} {_attrs(attrs)};"
+
+
+def _commitment_text(c: Commitment, *, with_task: bool) -> str:
+    """One line for a commitment: on its task (``with_task=False``) or in the legend.
+
+    >>> c = Commitment("c1", type="deadline", from_agent="A", to_agent="B", task="T",
+    ...                minimum_quality=10, deadline=40)
+    >>> _commitment_text(c, with_task=False)
+    'commits deadline to B: Q >= 10 by 40'
+    >>> _commitment_text(c, with_task=True)
+    'commitment c1: A -> B, deadline T: Q >= 10 by 40'
+    """
+    terms = []
+    if c.minimum_quality is not None:
+        terms.append(f"Q >= {fmt_number(c.minimum_quality)}")
+    if c.earliest_start_time is not None:
+        terms.append(f"from {fmt_number(c.earliest_start_time)}")
+    if c.deadline is not None:
+        terms.append(f"by {fmt_number(c.deadline)}")
+    if c.dont_interval_start is not None or c.dont_interval_end is not None:
+        lo = "" if c.dont_interval_start is None else fmt_number(c.dont_interval_start)
+        hi = "" if c.dont_interval_end is None else fmt_number(c.dont_interval_end)
+        terms.append(f"not in [{lo}, {hi}]")
+    detail = f": {' '.join(terms)}" if terms else ""
+    if with_task:
+        who = f"{c.from_agent or '?'} -> {c.to_agent or '?'}"
+        return f"commitment {c.label}: {who}, {c.type} {' '.join(c.tasks)}{detail}"
+    to = f" to {c.to_agent}" if c.to_agent else ""
+    return f"commits {c.type}{to}{detail}"
+
+
+def _slider_name(field_name: str) -> str:
+    """``goodness_quality_slider`` -> ``quality``; other criteria fields as written."""
+    if field_name.startswith("goodness_") and field_name.endswith("_slider"):
+        return field_name[len("goodness_"):-len("_slider")]
+    return field_name
 
 
 def _label_html_caption(lines: list[str]) -> str:

@@ -151,3 +151,20 @@ def test_a_scheduled_method_expected_past_its_deadline_says_so() -> None:
                     cost=Distribution.point(0), goodness=0.1)
     line = next(x for x in to_dot(s, schedule=late).splitlines() if x.strip().startswith('"b" ['))
     assert "start 28  finish 32, after deadline 30" in line
+
+
+def test_commitments_and_criteria_are_drawn() -> None:
+    """A commitment is a line on its node and a row of the legend; the evaluation
+    criteria are a row of the legend; neither adds a node or an edge."""
+    s = taems.load(EXAMPLES / "information_gathering.taems")
+    dot = to_dot(s)
+    node = next(line for line in dot.splitlines() if line.lstrip().startswith('"Cross-Check-Archives" ['))
+    assert "commits deadline to Web-Agent: Q &gt;= 10 by 40" in node
+    legend = next(line for line in dot.splitlines() if 'class="taems-legend"' in line)
+    assert "commitment archives-checked-by-40: Library-Agent -&gt; Web-Agent<br align=\"left\"/>  deadline Cross-Check-Archives" in legend
+    assert "criteria answer-well-and-soon: quality 0.6, duration 0.3, cost 0.1" in legend
+    bare = s.__class__(forms=tuple(f for f in s.forms
+                                   if not isinstance(f, (taems.Commitment, taems.Criteria))), version=s.version)
+    plain = to_dot(bare)
+    assert "commit" not in plain and "criteria" not in plain
+    assert [line.split(" [")[0] for line in dot.splitlines()] == [line.split(" [")[0] for line in plain.splitlines()]
