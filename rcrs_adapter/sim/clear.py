@@ -1,7 +1,8 @@
 """Clearing blockades: RCRS's clear simulator (``clear.repair.*``).
 
 * ``AKClear(target)``: a police force whose distance to the blockade's outline is
-  below ``clear.repair.distance`` (10 m) lowers its repair cost by
+  below ``clear.repair.distance`` (10 m; measured to the outline even from inside
+  the blockade, as RCRS does) lowers its repair cost by
   ``clear.repair.rate`` (15 m²); several police on one blockade stack. At cost 0
   (rate >= cost) the blockade is gone; otherwise, after all commands, its polygon
   is shrunk toward its centroid by the linear factor new cost / old cost. So a
@@ -117,9 +118,8 @@ def apply_clears(world: World, commands: Sequence[tuple[EntityId, Clear]], param
             outcome.refuse(agent_id, command, reason)
             continue
         agent = world.humans[agent_id]
+        # RCRS measures to the nearest point of the outline, from inside too
         distance = blockade.polygon.exterior.distance(shapely.Point(agent.x, agent.y))
-        if blockade.polygon.contains(shapely.Point(agent.x, agent.y)):
-            distance = 0.0
         if distance >= params.distance_mm:
             outcome.refuse(agent_id, command, f"clear: blockade {blockade.id} is {distance / 1000:.1f} m "
                                               f"away (range {params.distance_mm / 1000:g} m)")

@@ -136,3 +136,23 @@ def test_clear_area_toward_own_position_rejected():
     add_box(world, 900, 1, 4000, 0, 6000, 6000)
     out = apply_clear_areas(world, [(PF, ClearArea(agent.x, agent.y))], ClearParams())
     assert "own position" in out.rejected[PF][0].reason
+
+
+def test_clear_range_is_measured_to_the_outline_even_from_inside():
+    # RCRS's ClearSimulator.isValid: the closest point of the outline, wherever the
+    # agent stands; deep inside a 30 m blockade the outline is 12 m away: refused
+    from shapely.geometry import box
+
+    from rcrs_adapter.sim.api import Clear
+    from rcrs_adapter.sim.clear import ClearParams, apply_clears
+    from rcrs_adapter.sim.world import Area, Blockade, Edge, Human, World
+
+    square = [((0, 0), (60000, 0)), ((60000, 0), (60000, 60000)), ((60000, 60000), (0, 60000)), ((0, 60000), (0, 0))]
+    world = World({1: Area(1, "road", tuple(Edge(a, b) for a, b in square))},
+                  {9: Human(9, "police", 1, 30000, 30000)})
+    world.add_blockade(Blockade(50, 1, box(18000, 18000, 42000, 42000)))
+    out = apply_clears(world, [(9, Clear(50))], ClearParams())
+    assert "12.0 m away" in out.rejected[9][0].reason
+    world.humans[9].x = 20000  # 2 m from the outline
+    out = apply_clears(world, [(9, Clear(50))], ClearParams())
+    assert not out.rejected and world.blockades[50].repair_cost == 576 - 15
