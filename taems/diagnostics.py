@@ -35,7 +35,13 @@ class TaemsWarning(UserWarning):
     ``diagnostic`` is the :class:`~taems.errors.Diagnostic` it reports.
     """
 
-    def __init__(self, diagnostic: Diagnostic) -> None:
+    def __init__(self, diagnostic: Diagnostic | str) -> None:
+        # A plain message is accepted too: pytest-xdist and pickle rebuild warnings
+        # from their message alone.
+        if isinstance(diagnostic, str):
+            self.diagnostic = Diagnostic("warning", "W000", diagnostic)
+            super().__init__(diagnostic)
+            return
         self.diagnostic = diagnostic
         where = f"{diagnostic.span}: " if diagnostic.span else ""
         super().__init__(f"{where}{diagnostic.message}")

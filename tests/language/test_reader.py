@@ -79,7 +79,21 @@ def test_lexer_token_counts() -> None:
     assert [f.head for f in toks[0].items] == ["label", "qaf"]
     grouped = list(tokenize(Source(EVERY_FORM), groups=True))
     assert sum(t.type == "FORM" for t in grouped) == 14
-    assert sum(t.type == "GROUP" for t in grouped) == 3  # the outcomes o1, o2 and outcome
+    # every form of lists of atoms, up to four deep (a method with its outcomes), is
+    # one FORM token with its fields; only those with a string need more tokens
+    whole = [t for t in grouped if t.type == "FORM" and t.items is not None]
+    assert [t.head for t in grouped if t.type == "FORM" and t.items is None] == [
+        "spec_version", "spec_agent",
+    ]
+    assert len(grouped) == 2 * len(whole) + 12
+    m1 = next(t for t in whole if t.items[0].value == "m1")
+    outcomes = m1.items[-1]
+    assert (outcomes.type, [o.head for o in outcomes.items]) == ("GROUP", ["o1", "o2"])
+    assert [f.head for f in outcomes.items[0].items] == [
+        "density", "quality_distribution", "duration_distribution",
+    ]
+    assert EVERY_FORM[outcomes.start_pos : outcomes.end_pos].startswith("(outcomes (o1")
+    assert EVERY_FORM[outcomes.start_pos : outcomes.end_pos].endswith("(duration_distribution 2 1.0)))")
     # without groups every list is its own token(s), as tools walking the text want
     flat = list(tokenize(Source(EVERY_FORM)))
     assert not any(t.type == "GROUP" or t.items for t in flat)
@@ -130,3 +144,16 @@ def test_a_parser_error_comes_out_in_taems_words(monkeypatch: object) -> None:
     assert (d.code, d.span.line, d.span.col) == ("E100", 1, 4)
     with pytest.raises(taems.TaemsSyntaxError):
         taems.loads("abc)")
+
+
+def test_taems_warning_rebuilds_from_its_message() -> None:
+    # pytest-xdist and pickle rebuild a warning as ``cls(*args)``; that must not crash
+    import pickle
+
+    from taems.diagnostics import TaemsWarning
+    from taems.errors import Diagnostic
+
+    w = TaemsWarning(Diagnostic("warning", "W101", "kept an unknown form"))
+    again = pickle.loads(pickle.dumps(w))
+    assert str(again) == str(w)
+    assert TaemsWarning(*w.args).diagnostic.message == str(w)
