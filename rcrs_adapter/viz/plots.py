@@ -143,11 +143,18 @@ def group_metric(rows: Iterable[Mapping[str, Any]], metric: str = "score_paper")
     return [MetricGroup(g, a, tuple(v), missing[(g, a)]) for (g, a), v in values.items()]
 
 
-def metric_figure(rows: Iterable[Mapping[str, Any]], metric: str = "score_paper", *, title: str | None = None):  # noqa: ANN201
+def metric_figure(rows: Iterable[Mapping[str, Any]], metric: str = "score_paper", *, title: str | None = None,
+                  reference: Mapping[tuple[str, str], float] | None = None,
+                  reference_label: str = "paper"):  # noqa: ANN201
     """A matplotlib Figure of ``metric`` per configuration (x) and agent set
     (colour): a bar at the mean, the 95% interval as an error bar, each run as a
     dot; "n/r k" under a bar counts runs where the metric was null. This is the
-    function experiment code calls for its figure."""
+    function experiment code calls for its figure.
+
+    ``reference`` maps (configuration name, agent set) to a published value (the
+    paper's), drawn as a black tick across that bar and named ``reference_label``
+    in the legend; a configuration name is the rows' ``scenario`` (with their
+    ``configuration`` on a second line when they have one)."""
     from matplotlib.figure import Figure
 
     rows = list(rows)
@@ -157,6 +164,7 @@ def metric_figure(rows: Iterable[Mapping[str, Any]], metric: str = "score_paper"
     width = 0.8 / max(len(agent_sets), 1)
     fig = Figure(figsize=(max(6.0, 1.5 + 1.3 * len(names) * max(1, len(agent_sets)) / 2), 4.2), layout="constrained")
     ax = fig.add_subplot()
+    ticked = False
     for k, agents in enumerate(agent_sets):
         colour = _COLOURS[k % len(_COLOURS)]
         for j, name in enumerate(names):
@@ -176,6 +184,10 @@ def metric_figure(rows: Iterable[Mapping[str, Any]], metric: str = "score_paper"
                            linewidths=0)
             elif j == 0:
                 ax.bar([x], [0], width * 0.9, color=colour, label=agents)
+            if reference is not None and (name, agents) in reference:
+                ax.plot([x], [float(reference[(name, agents)])], "k_", markersize=18, markeredgewidth=2,
+                        zorder=4, label=reference_label if not ticked else None, gid="reference")
+                ticked = True
             if group.missing:
                 ax.annotate(f"n/r {group.missing}", (x, 0), xytext=(0, -2), textcoords="offset points",
                             ha="center", va="top", fontsize=7, color="#b00020", annotation_clip=False)

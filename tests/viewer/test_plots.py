@@ -64,6 +64,18 @@ def test_bars_stand_at_the_means_with_the_intervals(rows) -> None:
     assert ax.get_ylabel() == "score_paper"
 
 
+def test_reference_values_are_ticks_on_their_bars(rows) -> None:
+    reference = {("score-1", "default"): 4.2, ("score-3", "modeled"): 3.9}
+    ax = metric_figure(rows, reference=reference).axes[0]
+    bars = {round(p.get_x() + p.get_width() / 2, 9): p.get_height() for p in ax.patches if p.get_height() > 0}
+    ticks = [line for line in ax.get_lines() if line.get_gid() == "reference"]
+    xs = sorted(bars)  # score-1 default, score-1 modeled, score-3 default, score-3 modeled
+    assert sorted((round(float(t.get_xdata()[0]), 9), float(t.get_ydata()[0])) for t in ticks) == [
+        (xs[0], 4.2), (xs[3], 3.9)]
+    assert [t.get_text() for t in ax.get_legend().get_texts()].count("paper") == 1
+    assert not [line for line in metric_figure(rows).axes[0].get_lines() if line.get_gid() == "reference"]
+
+
 def test_missing_metric_and_bad_values() -> None:
     with pytest.raises(PlotError, match="no row has the metric 'nope'") as info:
         group_metric([{"scenario": "s", "agents": "a", "score_paper": 1.0,
