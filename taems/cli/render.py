@@ -52,7 +52,7 @@ def _fail(message: str) -> int:
 
 def run(args: argparse.Namespace) -> int:
     from taems.diagnostics import render_all
-    from taems.errors import GraphvizNotFound, NoFeasibleSchedule, TaemsError
+    from taems.errors import NoFeasibleSchedule, TaemsError
     from taems.grammar.reader import parse, read_text
     from taems.viz import RenderError, gantt, render, to_dot
 
@@ -93,10 +93,8 @@ def run(args: argparse.Namespace) -> int:
             data = to_dot(structure, schedule=best, agent=args.agent).encode("utf-8")
         else:
             data = render(structure, format=fmt, schedule=best, engine=args.engine, agent=args.agent)
-    except GraphvizNotFound as err:
-        return _fail(str(err))
-    except RenderError as err:
-        return _fail(str(err))
+    except RenderError as err:  # GraphvizNotFound too; an engine's stderr may run over lines
+        return _fail("; ".join(line.strip() for line in str(err).splitlines() if line.strip()))
     if args.output == "-":
         sys.stdout.buffer.write(data)
         sys.stdout.flush()

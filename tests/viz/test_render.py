@@ -240,3 +240,16 @@ def test_render_errors_are_one_branch_of_the_exception_tree() -> None:
     assert issubclass(GraphvizNotFound, RenderError)
     assert issubclass(RenderError, taems.TaemsError) and issubclass(RenderError, RuntimeError)
     assert (GraphvizNotFound("x").code, RenderError("x").code) == ("E400", "E401")
+
+
+def test_an_engine_failing_over_several_lines_is_one_cli_line(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    broken = tmp_path / "broken-dot"
+    broken.write_text("#!/bin/sh\ncat >/dev/null\necho 'first problem' >&2\necho '  second problem' >&2\nexit 3\n")
+    broken.chmod(broken.stat().st_mode | stat.S_IEXEC)
+    monkeypatch.setenv("TAEMS_DOT", str(broken))
+    with pytest.raises(RenderError, match="first problem\n  second problem"):
+        render("digraph { a }")  # the library keeps the engine's stderr whole
+    assert main(["render", str(DOT_DATA / "choice.taems"), "-o", str(tmp_path / "x.svg")]) == 1
+    assert capsys.readouterr().err == "taems render: broken-dot failed: first problem; second problem\n"
