@@ -83,10 +83,18 @@ _ATOM_CHAR = r'[^\s()";\x00-\x08\x0e-\x1f\x7f]'
 _ATOM = f"{_ATOM_START}{_ATOM_CHAR}*+"
 
 _LEAF_PATTERN = rf"\(\s*+({_ATOM})((?:\s++{_ATOM})*+)\s*+\)"
-# Group numbers (m.lastindex): 1 group (2 head, 3 body), 4 leaf (5 head, 6 values),
-# 7 open (8 head), 9 close, 10 atoms, 11 string, 12 comment, 13 whitespace, 14 other.
+# Lists of atoms and lists, four deep at most, without capturing groups: a leaf
+# ``(density 1)``, a list of leaves ``(o1 (density 1) ...)``, a list of those and
+# leaves ``(outcomes (o1 ...) (o2 ...))``. A whole ``(spec_method ...)`` is a list of
+# all three: one match of the master expression.
+_L = rf"\(\s*+{_ATOM}(?:\s++{_ATOM})*+\s*+\)"
+_G = rf"\(\s*+{_ATOM}(?:\s*+{_L})++\s*+\)"
+_H = rf"\(\s*+{_ATOM}(?:\s*+(?:{_L}|{_G}))++\s*+\)"
+# Group numbers (m.lastindex): 1 whole list of lists (2 head, 3 body), 4 leaf (5 head,
+# 6 values), 7 open (8 head), 9 close, 10 atoms, 11 string, 12 comment, 13 whitespace,
+# 14 other.
 _MASTER = re.compile(
-    rf"(\(\s*+({_ATOM})((?:\s*+\(\s*+{_ATOM}(?:\s++{_ATOM})*+\s*+\))++)\s*+\))"
+    rf"(\(\s*+({_ATOM})((?:\s*+(?:{_L}|{_G}|{_H}))++)\s*+\))"
     rf"|({_LEAF_PATTERN})"
     rf"|(\(\s*+({_ATOM})?)"
     r"|(\))"
@@ -98,6 +106,10 @@ _MASTER = re.compile(
     re.S,
 )
 _LEAF = re.compile(_LEAF_PATTERN)
+# The pieces of the body of such a list: a leaf (1 head, 2 values, 3 its ')'), an
+# opening parenthesis with its head (1), or a ')'.
+_PIECE = re.compile(rf"\(\s*+({_ATOM})(?:((?:\s++{_ATOM})*+)\s*+(\)))?|\)")
+_FORM_INSIDE = re.compile(r"\(\s*+spec_")
 _ONE_ATOM = re.compile(_ATOM)
 _ESCAPE = re.compile(r"\\(.)", re.S)
 _CONTROL_NAMES = {"\x00": "NUL byte"}
@@ -238,30 +250,30 @@ def tokenize(src: Source, *, groups: bool = False) -> Iterator[Tok]:
     push, pop = stack.append, stack.pop
     for m in _MASTER.finditer(text):
         kind = m.lastindex
-        if kind == 1:  # a list whose fields are all lists of atoms: one token
+        if kind == 1:  # a list of lists of atoms and lists of those: one token
             head = m.group(2)
             start = m.start()
-            items = [
-                Tok("LEAF", lm.group(2), lm.group(1), lm.start(), lm.end())
-                for lm in _LEAF.finditer(text, m.start(3), m.end(3))
-            ]
+            items = _items(text, m.start(3), m.end(3))
             if stack:
-                if head in KNOWN_FORMS and stack[0].head in KNOWN_FORMS:
-                    _unclosed(src, stack, f"before the next form ({head} at {src.where(start)})")
                 tok = Tok("GROUP" if groups else "OPEN", None, head, start, m.end())
+                outer = stack[0].head
             else:
                 if not head.startswith("spec_"):
                     _not_a_form(src, start, m.end(), f"({head}")
                 tok = Tok("FORM", None, head, start, m.end())
+                outer = head
+            if outer in KNOWN_FORMS:  # a form inside a known form: the outer is unclosed
+                if stack and head in KNOWN_FORMS:
+                    _unclosed(src, stack, f"before the next form ({head} at {src.where(start)})")
+                if _FORM_INSIDE.search(text, m.start(3), m.end(3)):
+                    _form_inside(src, [*stack, tok], items)
             if groups:
                 tok.items = items
                 yield tok
                 if not stack:
                     yield _RPAR
             else:
-                yield tok
-                yield from items
-                yield _RPAR
+                yield from _flat(tok, items)
         elif kind == 4:  # a list of atoms
             head = m.group(5)
             if stack:
@@ -329,6 +341,51 @@ def tokenize(src: Source, *, groups: bool = False) -> Iterator[Tok]:
             )
     if stack:
         _unclosed(src, stack, "before the end of the file")
+
+
+def _items(text: str, start: int, end: int) -> list[Tok]:
+    """The ``LEAF`` and ``GROUP`` tokens of the body ``text[start:end]`` of a list the
+    master expression matched whole; each ``GROUP`` comes with its ``items``."""
+    items: list[Tok] = []
+    cur = items
+    stack: list[tuple[Tok, list[Tok]]] = []
+    for pm in _PIECE.finditer(text, start, end):
+        kind = pm.lastindex
+        if kind == 3:
+            cur.append(Tok("LEAF", pm.group(2), pm.group(1), pm.start(), pm.end()))
+        elif kind == 1:
+            group = Tok("GROUP", None, pm.group(1), pm.start(), -1)
+            cur.append(group)
+            stack.append((group, cur))
+            cur = group.items = []
+        else:
+            group, cur = stack.pop()
+            group.end_pos = pm.end()
+    return items
+
+
+def _flat(tok: Tok, items: list[Tok]) -> Iterator[Tok]:
+    """A list matched whole as ``tokenize(groups=False)`` gives it: its opening token,
+    its leaves and nested lists (``OPEN`` ... ``RPAR``), its ``RPAR``."""
+    yield tok
+    for it in items:
+        if it.items is None:
+            yield it
+        else:
+            inner, it.items = it.items, None
+            it.type = "OPEN"
+            yield from _flat(it, inner)
+    yield _RPAR
+
+
+def _form_inside(src: Source, stack: list[Tok], items: list[Tok]) -> None:
+    """Report a list with a known form's head inside a known form (matched whole), as
+    the token-by-token path would: the list around it was left open."""
+    for it in items:
+        if it.items is not None:
+            if it.head in KNOWN_FORMS:
+                _unclosed(src, stack, f"before the next form ({it.head} at {src.where(it.start_pos)})")
+            _form_inside(src, [*stack, it], it.items)
 
 
 def _not_a_form(src: Source, start: int, end: int, found: str) -> None:

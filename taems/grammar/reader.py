@@ -26,6 +26,7 @@ Examples
 
 from __future__ import annotations
 
+import gc
 import os
 import sys
 import threading
@@ -136,6 +137,34 @@ def _translate(err: UnexpectedInput, src: Source) -> TaemsSyntaxError:
     return TaemsSyntaxError(msg, span=src.span(pos, max(end, pos + 1)), code="E100")
 
 
+class _GCPaused:
+    """Python's cyclic garbage collector paused while a file is read.
+
+    Reading allocates a few hundred thousand small objects, none of them in a
+    reference cycle (refcounting frees them all); with the collector on, its passes
+    over the growing heap cost about a sixth of ``loads`` on a 2 MB file. Nested and
+    concurrent reads share one pause; the collector's state is restored after the
+    last one.
+    """
+
+    _lock = threading.Lock()
+    _depth = 0
+    _was_enabled = False
+
+    def __enter__(self) -> None:
+        with self._lock:
+            if _GCPaused._depth == 0:
+                _GCPaused._was_enabled = gc.isenabled()
+                gc.disable()
+            _GCPaused._depth += 1
+
+    def __exit__(self, *exc: object) -> None:
+        with self._lock:
+            _GCPaused._depth -= 1
+            if _GCPaused._depth == 0 and _GCPaused._was_enabled:
+                gc.enable()
+
+
 def _run(
     text: str | bytes, filename: str | None, lenient: bool, validate: bool = True
 ) -> tuple[TaskStructure | None, list[Diagnostic], TaemsError | None]:
@@ -144,6 +173,13 @@ def _run(
     Returns the structure (``None`` on any error), every diagnostic in source order,
     and the exception that :func:`loads` raises (``None`` when all is well).
     """
+    with _GCPaused():
+        return _read(text, filename, lenient, validate)
+
+
+def _read(
+    text: str | bytes, filename: str | None, lenient: bool, validate: bool
+) -> tuple[TaskStructure | None, list[Diagnostic], TaemsError | None]:
     if not isinstance(text, (str, bytes, bytearray)):
         raise TypeError(f"TAEMS text must be str or bytes, not {type(text).__name__}")
     try:

@@ -86,7 +86,7 @@ def test_lexer_token_counts() -> None:
         "spec_version", "spec_agent",
     ]
     assert len(grouped) == 2 * len(whole) + 12
-    m1 = next(t for t in whole if t.items[0].value == "m1")
+    m1 = next(t for t in whole if t.items[0].value.split() == ["m1"])
     outcomes = m1.items[-1]
     assert (outcomes.type, [o.head for o in outcomes.items]) == ("GROUP", ["o1", "o2"])
     assert [f.head for f in outcomes.items[0].items] == [
