@@ -157,3 +157,45 @@ def test_taems_warning_rebuilds_from_its_message() -> None:
     again = pickle.loads(pickle.dumps(w))
     assert str(again) == str(w)
     assert TaemsWarning(*w.args).diagnostic.message == str(w)
+
+
+def _spans(value: object) -> list[object]:
+    """Every span inside a model object, depth first."""
+    out: list[object] = []
+    if dataclasses.is_dataclass(value):
+        for f in dataclasses.fields(value):
+            x = getattr(value, f.name)
+            out.extend([x] if f.name == "span" else _spans(x))
+    elif isinstance(value, tuple):
+        for x in value:
+            out.extend(_spans(x))
+    return out
+
+
+def test_lists_read_whole_build_what_token_by_token_reading_builds(monkeypatch: object) -> None:
+    """The lexer reads a list of lists (up to four deep) in one match; with that
+    alternative disabled every list goes through the parser token by token, and the
+    structure and every span must be the same."""
+    import re
+
+    from taems.grammar import lexer
+    from tests.conftest import CORPUS
+
+    whole = (
+        rf"(\(\s*+({lexer._ATOM})((?:\s*+(?:{lexer._L}|{lexer._G}|{lexer._H}))++)\s*+\))"
+    )
+    assert lexer._MASTER.pattern.startswith(whole)
+    slow = re.compile("((?!)()())" + lexer._MASTER.pattern[len(whole):], re.S)
+    texts = [EVERY_FORM]
+    cookbook = CORPUS / "GottBott__AISim/trunk/runFiles/cookbook.ctaems"
+    if cookbook.is_file():
+        texts.append(cookbook.read_text(encoding="utf-8"))
+    fast = [reader.parse(t, validate=False) for t in texts]
+    monkeypatch.setattr(lexer, "_MASTER", slow)  # type: ignore[attr-defined]
+    assert [t.type for t in tokenize(Source("(spec_task (label T) (qaf q_sum))"), groups=True)] == [
+        "FORM", "LEAF", "LEAF", "RPAR",
+    ]
+    slow_results = [reader.parse(t, validate=False) for t in texts]
+    for (a, da), (b, db) in zip(fast, slow_results):
+        assert a is not None and a == b and da == db
+        assert _spans(a.forms) == _spans(b.forms) and len(_spans(a.forms)) > len(a.forms)
