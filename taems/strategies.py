@@ -555,7 +555,8 @@ def schedules(draw: Any, structure: TaskStructure, *, max_idle: int = 2) -> Any:
     may be empty. Durations are the methods' expected durations.
 
     ``quality`` is the root's quality by the QAFs over the methods' expected
-    qualities (NLE effects aside); ``duration`` the makespan; ``cost`` the sum of
+    qualities and the drawn times (:func:`taems.model.qaf.accumulate_numbers`, the
+    library's own QAF rules; NLE effects aside); ``duration`` the makespan; ``cost`` the sum of
     expected costs; ``goodness`` the paper's formula for this one schedule alone.
     """
     from taems.dtc.types import Schedule
