@@ -43,25 +43,21 @@ AGENT_RADIUS_MM = 500.0
 
 
 class Router:
-    """Shortest routes over the area graph of the static map, by length in mm
-    through edge midpoints (blockades ignored, like ADF's Dijkstra), with optional
-    per-area penalties. Single-source trees are cached until the penalties change.
+    """Shortest routes over the area graph of the static map, by travel distance in
+    mm (blockades ignored, like ADF's planners), with optional per-area penalties.
+
+    Without penalties the trees are the agents' shared planner's
+    (:func:`rcrs_adapter.sim.agents.pathfinding.shared_planner`: one Dijkstra per
+    start area for every agent on the map); with penalties the agent runs its own
+    Dijkstra on the same graph, cached until the penalties change.
     """
 
     def __init__(self, static_map: StaticMap) -> None:
+        from rcrs_adapter.sim.agents.pathfinding import per_map, shared_planner
+
         self.static_map = static_map
-        self._adj: dict[EntityId, list[tuple[EntityId, float]]] = {}
-        for area in static_map.areas.values():
-            links = []
-            for edge in area.edges:
-                if edge.neighbour is None or edge.neighbour not in static_map.areas:
-                    continue
-                other = static_map.areas[edge.neighbour]
-                mx = (edge.start[0] + edge.end[0]) / 2
-                my = (edge.start[1] + edge.end[1]) / 2
-                w = math.hypot(area.x - mx, area.y - my) + math.hypot(other.x - mx, other.y - my)
-                links.append((edge.neighbour, w))
-            self._adj[area.id] = links
+        self._planner = shared_planner(static_map)
+        self._adj = per_map(static_map, "modeled.adjacency", _adjacency)
         self._penalty: dict[EntityId, float] = {}
         self._trees: dict[EntityId, tuple[dict[EntityId, float], dict[EntityId, EntityId]]] = {}
 
@@ -71,20 +67,24 @@ class Router:
             self._trees.clear()
 
     def tree(self, source: EntityId) -> tuple[dict[EntityId, float], dict[EntityId, EntityId]]:
+        """``(distance, parent)`` for every area reachable from ``source``."""
+        if not self._penalty:
+            return self._planner.distances(source)
         cached = self._trees.get(source)
         if cached is not None:
             return cached
         if len(self._trees) > 64:
             self._trees.clear()
         dist: dict[EntityId, float] = {source: 0.0}
-        prev: dict[EntityId, EntityId] = {}
+        prev: dict[EntityId, EntityId] = {source: source}
         heap = [(0.0, source)]
         penalty = self._penalty
+        adj = self._adj
         while heap:
             d, node = heapq.heappop(heap)
-            if d > dist.get(node, math.inf):
+            if d > dist[node]:
                 continue
-            for other, w in self._adj.get(node, ()):
+            for other, w in adj.get(node, ()):
                 nd = d + w + penalty.get(other, 0.0)
                 if nd < dist.get(other, math.inf):
                     dist[other] = nd
@@ -93,8 +93,13 @@ class Router:
         self._trees[source] = (dist, prev)
         return dist, prev
 
+    def distances(self, source: EntityId) -> dict[EntityId, float]:
+        """Plain travel distance (mm) from ``source`` to every reachable area."""
+        return self._planner.distances(source)[0]
+
     def distance(self, source: EntityId, target: EntityId) -> float:
-        return self.tree(source)[0].get(target, math.inf)
+        """Plain travel distance (mm) from ``source`` to ``target``."""
+        return self._planner.distances(source)[0].get(target, math.inf)
 
     def path(self, source: EntityId, target: EntityId) -> tuple[EntityId, ...] | None:
         """Area ids from ``source`` to ``target`` inclusive, or None if unreachable."""
@@ -109,10 +114,39 @@ class Router:
         return tuple(reversed(out))
 
     def nearest(self, source: EntityId, targets: Iterable[EntityId]) -> EntityId | None:
-        """The reachable target closest to ``source`` (ties: lowest id)."""
+        """The reachable target closest to ``source`` (ties: lowest id), by route
+        length with the penalties: targets behind roads the agent found it cannot
+        pass come last."""
         dist = self.tree(source)[0]
         best = min(((dist[t], t) for t in targets if t in dist), default=None)
         return None if best is None else best[1]
+
+
+def _door_roads(static_map: StaticMap) -> dict[EntityId, tuple[EntityId, ...]]:
+    """Every building but the refuges, with the roads at its doors."""
+    areas = static_map.areas
+    return {
+        a.id: tuple(n for n in a.neighbours if areas[n].kind in ("road", "hydrant"))
+        for a in areas.values()
+        if a.kind not in ("road", "hydrant", "refuge")
+    }
+
+
+def _adjacency(static_map: StaticMap) -> dict[EntityId, list[tuple[EntityId, float]]]:
+    """Each area's neighbours with the length centre -> shared edge's midpoint ->
+    neighbour's centre (mm)."""
+    adj: dict[EntityId, list[tuple[EntityId, float]]] = {}
+    for area in static_map.areas.values():
+        links = []
+        for edge in area.edges:
+            if edge.neighbour is None or edge.neighbour not in static_map.areas:
+                continue
+            other = static_map.areas[edge.neighbour]
+            mx = (edge.start[0] + edge.end[0]) / 2
+            my = (edge.start[1] + edge.end[1]) / 2
+            links.append((edge.neighbour, math.hypot(area.x - mx, area.y - my) + math.hypot(other.x - mx, other.y - my)))
+        adj[area.id] = links
+    return adj
 
 
 @dataclass
@@ -400,25 +434,30 @@ class ModeledAgent:
         the agent's own share of the map (:meth:`own_cluster`), then anywhere. A
         building is searched once the agent stood in it or on a road at its door
         (its inside is in sight through the door); the walk goes to that road."""
-        areas = self.static_map.areas
+        from rcrs_adapter.sim.agents.pathfinding import per_map
+
+        door_roads = per_map(self.static_map, "modeled.door-roads", _door_roads)
         doors: dict[EntityId, list[EntityId]] = {}
         mine = self.own_cluster()
-        reach = self.voice_range_mm
-        calling = {
-            a.id for a in areas.values()
-            if any(math.hypot(a.x - x, a.y - y) <= reach for _, x, y in self._calls)
-        }
+        calling: set[EntityId] = set()
+        if self._calls:
+            areas = self.static_map.areas
+            reach = self.voice_range_mm
+            calling = {
+                b for b in door_roads
+                if any(math.hypot(areas[b].x - x, areas[b].y - y) <= reach for _, x, y in self._calls)
+            }
         for pass_ in ("calls", "mine", "all"):
-            for a in areas.values():
-                if a.kind in ("road", "hydrant", "refuge"):
+            if pass_ == "calls" and not calling:
+                continue
+            for building, roads in door_roads.items():
+                if (pass_ == "calls" and building not in calling) or (pass_ == "mine" and building not in mine):
                     continue
-                if (pass_ == "calls" and a.id not in calling) or (pass_ == "mine" and a.id not in mine):
+                if self.searched(building) or self.unreachable(building):
                     continue
-                if self.searched(a.id) or self.unreachable(a.id):
-                    continue
-                for n in a.neighbours:
-                    if areas[n].kind in ("road", "hydrant") and not self.unreachable(n):
-                        doors.setdefault(n, []).append(a.id)
+                for n in roads:
+                    if not self.unreachable(n):
+                        doors.setdefault(n, []).append(building)
             if doors:
                 break
         target = self.router.nearest(self.position, doors)
@@ -432,13 +471,6 @@ class ModeledAgent:
         the blockades the agent has seen (unseen roads count as open)."""
         path = self.router.path(self.position, target)
         return path is not None and self.first_blocked(path, lookahead=len(path)) is None
-
-    def search_left(self) -> bool:
-        """Whether some building is still to be searched (and not set aside)."""
-        return any(
-            a.kind not in ("road", "hydrant", "refuge") and not self.searched(a.id) and not self.unreachable(a.id)
-            for a in self.static_map.areas.values()
-        )
 
     def searched(self, building: EntityId) -> bool:
         return building in self._looked_into
@@ -481,7 +513,7 @@ class ModeledAgent:
         where to go to hear the team's messages. A teammate not found where it was
         last seen is dropped (the memory marks it missing) until seen again."""
         best: tuple[int, float, EntityId] | None = None
-        dist, _ = self.router.tree(self.position)
+        dist = self.router.distances(self.position)
         for view in self.memory.humans.values():
             if view.kind not in kinds or view.id == self.id or view.position not in self.static_map.areas:
                 continue

@@ -53,7 +53,7 @@ class FireBrigade(ModeledAgent):
         by_area: dict[EntityId, list[HumanView]] = {}
         for c in buried.values():
             by_area.setdefault(c.position, []).append(c)
-        dist, _ = self.router.tree(self.position)
+        dist = self.router.distances(self.position)
         order = sorted((a for a in by_area if a in dist), key=lambda a: (dist[a], a))
         for area in order:
             if self.route_open(area):

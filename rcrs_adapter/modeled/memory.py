@@ -35,6 +35,8 @@ class Memory(WorldModel):
         #: when each entity was last heard of (spoken at that cycle)
         self.heard_at: dict[EntityId, int] = {}
         self._polygons: dict[EntityId, tuple[tuple[float, ...], Polygon]] = {}
+        #: blockades known only from messages (no outline seen yet)
+        self._heard_blockades: set[EntityId] = set()
 
     def update(self, observation: Observation) -> None:
         roads = self.road_blockades
@@ -78,15 +80,24 @@ class Memory(WorldModel):
             return False
         if bid not in self.blockades:
             self.learn_blockade(bid, road, repair_cost=repair_cost, x=x, y=y)
+            self._heard_blockades.add(bid)
         return True
 
     # -- questions ---------------------------------------------------------------------
     def blockades_on(self, road: EntityId) -> list:  # type: ignore[override]
         """Known blockades on ``road``: the ones it was last seen with, plus any heard of."""
         seen = super().blockades_on(road)
+        if not self._heard_blockades:
+            return seen
         listed = {b.id for b in seen}
-        heard = [b for b in self.blockades.values() if b.position == road and b.id not in listed and not b.apexes]
-        return seen + sorted(heard, key=lambda b: b.id)
+        heard = []
+        for bid in sorted(self._heard_blockades):
+            view = self.blockades.get(bid)
+            if view is None or view.apexes:  # gone, or seen since
+                self._heard_blockades.discard(bid)
+            elif view.position == road and bid not in listed:
+                heard.append(view)
+        return seen + heard
 
     def blockade(self, bid: EntityId):  # noqa: ANN201
         return self.blockades.get(bid)

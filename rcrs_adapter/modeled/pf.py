@@ -89,7 +89,7 @@ class PoliceForce(ModeledAgent):
             return []
         civilian_areas = self._trapped_civilian_areas()
         agent_points = self._trapped_agent_points()
-        dist, _ = self.router.tree(self.position)
+        dist = self.router.distances(self.position)
         out = []
         for bid, srcs in sources.items():
             view = memory.blockade(bid)

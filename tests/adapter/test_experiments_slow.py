@@ -1,0 +1,56 @@
+"""Full-size experiment checks (``make test-slow``): the issue's outcome claims, and
+rows independent of the worker count at full horizons."""
+
+from __future__ import annotations
+
+import pytest
+
+from rcrs_adapter.experiments import PAPER_SCORES, run_experiment
+from rcrs_adapter.sweep import executor
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def scores(tmp_path_factory):
+    out = tmp_path_factory.mktemp("scores")
+    with executor(workers=2) as ex:
+        return run_experiment("scores", seeds=10, out=out, executor=ex)
+
+
+def test_modeled_beats_default_in_every_configuration(scores):
+    for c in scores["configurations"]:
+        assert c["modeled"]["mean"] > c["default"]["mean"], c["name"]
+        assert c["paired_difference"]["worse"] == 0, c["name"]
+        assert c["own_seed"]["modeled"]["score_paper"] >= c["own_seed"]["default"]["score_paper"]
+
+
+@pytest.mark.xfail(reason="world variance between seeds (which civilians the earthquake buries) makes the "
+                          "unpaired intervals overlap, and configurations 3 and 4 fall short of the paper's "
+                          "margins: see docs/experiments.md", strict=False)
+def test_the_papers_margins_with_separate_intervals(scores):
+    for c in scores["configurations"]:
+        paper_d, paper_m = PAPER_SCORES[c["name"]]
+        assert c["improvement"] >= paper_m / paper_d - 1, c["name"]
+        assert not c["intervals_overlap"], c["name"]
+
+
+def test_rows_do_not_depend_on_the_worker_count(tmp_path):
+    serial = run_experiment("scores", seeds=2, out=tmp_path / "serial")
+    with executor(workers=2) as ex:
+        pooled = run_experiment("scores", seeds=2, out=tmp_path / "pool", executor=ex)
+    assert serial == pooled
+    def rows(p):
+        import json
+        return sorted(
+            json.dumps({k: v for k, v in json.loads(line).items() if k != "wall_s"}, sort_keys=True)
+            for line in (p / "rows.jsonl").read_text().splitlines()
+        )
+    assert rows(tmp_path / "serial") == rows(tmp_path / "pool")
+
+
+def test_robustness_runs_full_horizon(tmp_path):
+    summary = run_experiment("robustness", seeds=3, out=tmp_path)
+    for agents in ("default", "modeled"):
+        for stats in summary["agents"][agents].values():
+            assert stats["runs"] + stats["never_reached"] == 3
