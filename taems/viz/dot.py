@@ -437,6 +437,13 @@ def _nle_attrs(n: NLE) -> dict[str, str]:
     return attrs
 
 
+def _swatch_row(colour: str, text: str) -> str:
+    """A legend row: a square of the colour, then the text, in one cell, so the
+    square keeps its size and place however wide the legend's longest row is."""
+    return (f'<tr><td colspan="2" align="left"><font color="{colour}" point-size="28">&#9632;</font>'
+            f' {text}</td></tr>')
+
+
 def _legend(
     structure: TaskStructure,
     methods: list[Method],
@@ -449,11 +456,9 @@ def _legend(
     used = {m.agent for m in methods} | {t.agent for t in tasks}
     for a in structure.agents:
         if a in used:
-            rows.append(f'<tr><td bgcolor="{colours[a]}" width="24"> </td>'
-                        f'<td align="left">agent {_html(a)}</td></tr>')
+            rows.append(_swatch_row(colours[a], f"agent {_html(a)}"))
     if any(m.agent is None for m in methods):
-        rows.append(f'<tr><td bgcolor="{NO_AGENT_COLOUR}" width="24"> </td>'
-                    '<td align="left">no agent</td></tr>')
+        rows.append(_swatch_row(NO_AGENT_COLOUR, "no agent"))
     rows.append('<tr><td colspan="2" align="left">box: task and its QAF</td></tr>')
     what = "Q D C distributions" if distributions else "expected Q D C"
     rows.append(f'<tr><td colspan="2" align="left">rounded: method, {what}</td></tr>')
