@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -129,17 +128,15 @@ def test_grid_for() -> None:
     assert grid_for(60, buildings_per_block=1)[2] == 1
 
 
-def test_the_benchmark_city_is_quick_to_make_and_load(tmp_path: Path) -> None:
-    start = time.perf_counter()
+def test_the_benchmark_city_is_made_and_loads_whole(tmp_path: Path) -> None:
+    # its timing is benchmarks/sim.py's business; tests never assert wall times
     city = generate_city(14, 14, buildings_per_block=3, seed=1)
     placements = random_placements(city, civilians=300, police=45, ambulance=45, fire=45, seed=1)
     out = write_scenario(tmp_path / "big", city, placements)
     scenario = load_scenario(out)
     world = scenario.build_world(1)
-    elapsed = time.perf_counter() - start
     assert len(list(world.roads())) == 1233 and len(list(world.buildings())) == 588
     assert len(list(world.civilians())) == 300 and len(list(world.agents())) == 135
-    assert elapsed < 5.0, elapsed  # about 0.5 s here
 
 
 def test_cli_generate(tmp_path: Path, capsys) -> None:
