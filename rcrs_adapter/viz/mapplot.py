@@ -114,12 +114,14 @@ def draw_scene(scene: Scene, ax: Any, *, legend: bool = True, colorbar: bool = T
     ]
     if dead:
         handles.append(Line2D([], [], marker="x", linestyle="none", color="#444444", label=f"dead civilian ({len(dead)})"))
-    for kind in ("police", "ambulance", "fire"):
+    # largest first, so agents on one spot (all of them at the start, in one refuge)
+    # nest inside each other instead of hiding each other
+    for kind, size in (("police", 130), ("ambulance", 80), ("fire", 42)):
         agents = [h for h in scene.humans if h.kind == kind]
         if not agents:
             continue
         marker, colour = STYLE[kind]
-        ax.scatter([h.x / 1000 for h in agents], [h.y / 1000 for h in agents], marker=marker, s=70, c=colour,
+        ax.scatter([h.x / 1000 for h in agents], [h.y / 1000 for h in agents], marker=marker, s=size, c=colour,
                    edgecolors="black", linewidths=1.0, zorder=5, gid=kind)
         handles.append(Line2D([], [], marker=marker, linestyle="none", markerfacecolor=colour, markeredgecolor="black",
                               markersize=8, label=f"{_AGENT_NAMES[kind]} ({len(agents)})"))

@@ -115,3 +115,22 @@ def test_render_errors(recorded_run, tmp_path: Path, capsys: pytest.CaptureFixtu
     with pytest.raises(SystemExit) as exit_:
         main(["render", test_map])
     assert exit_.value.code == 2
+
+
+def test_agents_on_one_spot_nest_instead_of_hiding_each_other() -> None:
+    """At the start every agent of score-1 stands in one area: the police marker is
+    drawn first and largest, the fire brigade's last and smallest, all on that spot."""
+    from matplotlib.figure import Figure
+
+    from rcrs_adapter.viz.mapplot import draw_scene
+
+    scene = scene_after_collapse(load_scenario(SCENARIO.parent / "score-1"), 3)
+    spots = {(h.x, h.y) for h in scene.humans if h.kind in ("police", "ambulance", "fire")}
+    assert len(spots) == 1  # the case this is for
+    ax = Figure().add_subplot()
+    draw_scene(scene, ax, legend=False, colorbar=False)
+    layers = [c for c in ax.collections if c.get_gid() in ("police", "ambulance", "fire")]
+    assert [c.get_gid() for c in layers] == ["police", "ambulance", "fire"]
+    sizes = [float(c.get_sizes()[0]) for c in layers]
+    assert sizes == sorted(sizes, reverse=True) and len(set(sizes)) == 3
+    assert all(c.get_zorder() == layers[0].get_zorder() for c in layers)  # drawn in this order
