@@ -173,6 +173,8 @@
     const b = f < 0.5 ? 39 : Math.round(39 + (f - 0.5) * 2 * 41);
     return `rgb(${r},${g},${b})`;
   }
+  const PASS = { civilian: 0, police: 1, ambulance: 2, fire: 3 };
+  const AGENT_SCALE = { police: 1.3, ambulance: 1.0, fire: 0.7 };
   function marker(c, kind, x, y, r) {
     c.beginPath();
     if (kind === "police") c.rect(x - r, y - r, 2 * r, 2 * r);
@@ -269,10 +271,12 @@
     // humans: civilians under agents
     let civilians = 0, agents = 0, buried = 0;
     const r = Math.max(5, Math.min(10, 2000 * view.s));
-    for (const pass of [0, 1]) {
+    // civilians, then police, ambulances, fire brigades, each smaller than the one
+    // before: agents on one spot (all of them at the start) nest instead of hiding
+    for (const pass of [0, 1, 2, 3]) {
       for (let i = 0; i < NH; i++) {
         const isCiv = HKIND[i] === "civilian";
-        if ((pass === 0) !== isCiv) continue;
+        if (pass !== (PASS[HKIND[i]] ?? 3)) continue;
         const h = human(t, i);
         const x = sx(h.x), y = sy(h.y);
         if (isCiv) {
@@ -301,7 +305,7 @@
           }
         } else {
           agents++;
-          marker(ctx, HKIND[i], x, y, r);
+          marker(ctx, HKIND[i], x, y, r * (AGENT_SCALE[HKIND[i]] ?? 1));
           ctx.fillStyle = COLOURS[HKIND[i]];
           ctx.fill();
           ctx.strokeStyle = "#000";
