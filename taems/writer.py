@@ -48,6 +48,7 @@ Examples
 
 from __future__ import annotations
 
+import itertools
 import math
 import re
 from bisect import bisect_left
@@ -229,6 +230,9 @@ class _Block:
     trailing: list[str] = field(default_factory=list)
     #: ``fmt`` only: comments after the block's last part, written before its ``)``.
     inside: list[str] = field(default_factory=list)
+    #: The head holds the list's leading atoms (a nested list of an unknown form):
+    #: the children pair with the source's elements from its first list on.
+    head_atoms: bool = False
 
     def walk(self) -> "Iterable[_Line | _Block]":
         yield self
@@ -413,16 +417,17 @@ def _sexpr(v: Value) -> "_Line | _Block":
     """A nested list: one line when it fits, else its leading atoms as the head and
     each later element on a line of its own (how ``spec_newtaems`` reads best)."""
     flat = value(v)
-    listed = isinstance(v, tuple)
     if not isinstance(v, tuple) or len(flat) <= LINE_WIDTH or not v:
-        return _Line(flat, listed=listed)
+        return _Line(flat, listed=True)
     # The head is the leading atoms only, never a list: ``fmt`` pairs the children
     # with the source's nested lists by position.
     n_head = 0
     while n_head < len(v) and not isinstance(v[n_head], tuple):
         n_head += 1
     head_text = " ".join(value(x) for x in v[:n_head])
-    return _Block(head_text, children=[_sexpr(x) for x in v[n_head:]], listed=True)
+    return _Block(
+        head_text, children=[_sexpr(x) for x in v[n_head:]], listed=True, head_atoms=True
+    )
 
 
 def _unknown(u: UnknownForm) -> _Block:
@@ -529,6 +534,8 @@ class _Source:
     head: str | None
     span: Span
     children: list["_Source"] = field(default_factory=list)
+    #: An atom or string (of an unknown form's lists), not a list.
+    atom: bool = False
 
 
 class _Outline:
@@ -540,7 +547,7 @@ class _Outline:
     """
 
     def __init__(self, text: str, filename: str | None) -> None:
-        from taems.grammar.lexer import Source, tokenize
+        from taems.grammar.lexer import Source, atom_offsets, tokenize
 
         src = Source(text, filename)
         top: list[_Source] = []
@@ -556,6 +563,13 @@ class _Outline:
                 stack[-1].children.append(_Source(tok.head, src.span(tok.start_pos, tok.end_pos)))
             elif tok.type == "RPAR":
                 stack.pop()
+            elif stack and tok.type == "STRING":
+                stack[-1].children.append(_Source(None, src.span(tok.start_pos, tok.end_pos), atom=True))
+            elif stack and tok.type == "ATOMS":
+                # One per atom the reader keeps (the comma rule drops a lone ',').
+                for start, end in atom_offsets(text, tok.start_pos, tok.end_pos):
+                    if text[start:end].rstrip(","):
+                        stack[-1].children.append(_Source(None, src.span(start, end), atom=True))
         for tok, node in opened:  # a list's end is known once it is closed
             node.span = src.span(tok.start_pos, tok.end_pos)
         self.forms = {(n.span.line, n.span.col): n for n in top}
@@ -579,6 +593,8 @@ def _anchor(block: _Block, source: _Source) -> None:
     a field by its name, a list of an unknown form by its position."""
     unused = list(source.children)
     in_order = iter(source.children)
+    if block.head_atoms:
+        in_order = itertools.dropwhile(lambda s: s.atom, in_order)
     for child in block.children:
         if child.listed:
             match = next(in_order, None)

@@ -36,6 +36,7 @@ import re
 from collections.abc import Callable, Sequence
 from typing import Any
 
+import numpy as np
 from lark import Transformer
 
 from taems.errors import Diagnostic, Span
@@ -68,6 +69,7 @@ __all__ = [
     "FLOAT_TYPES",
     "CODES",
     "suggest",
+    "distribution",
 ]
 
 #: Keys a random generator writes (SPEC 1.1): strict errors; lenient maps them to the
@@ -116,6 +118,8 @@ CODES = {
 }
 
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?inf")
+# The values of a LEAF that are all numbers (no comma, so the comma rule cannot apply).
+_NUMBERS = re.compile(rf"(?:\s++(?:{_NUMBER.pattern}))*+\s*+")
 _INT = re.compile(r"[-+]?\d+")
 _PROB_TOL = 1e-6
 _ZERO = Distribution.point(0.0)
@@ -125,6 +129,44 @@ _FIELD_TYPES = frozenset({"LEAF", "OPEN", "GROUP"})
 #: uses the same tables, so a typed number re-reads as what it holds).
 INT_TYPES = frozenset({"Integer", "Long", "Short", "Int", "int", "long"})
 FLOAT_TYPES = frozenset({"Float", "Double", "float", "double"})
+
+
+# Distribution's state, as its constructor leaves it; the fast path below builds
+# exactly that, and steps aside should the class change.
+_DIST_SLOTS = ("values", "probs", "_hash", "_mean", "_cum")
+_FAST_DIST = tuple(Distribution.__slots__) == _DIST_SLOTS
+_set = object.__setattr__
+
+
+def distribution(values: list[float], probs: list[float]) -> Distribution:
+    """A :class:`~taems.model.Distribution` of ``values`` with ``probs`` (plain lists).
+
+    Distributions in files are nearly always written in increasing order of value;
+    those are built directly from the two arrays, as the constructor would build them
+    after finding them sorted, at a third of its cost (its checks are numpy calls on
+    tiny arrays). Anything else goes through the constructor.
+
+    >>> distribution([1.0, 2.0], [0.5, 0.5]) == Distribution([2, 1], [0.5, 0.5])
+    True
+    >>> distribution([2.0, 1.0, 1.0], [0.5, 0.25, 0.25]).pairs()
+    ((1.0, 0.5), (2.0, 0.5))
+    """
+    n = len(values)
+    if not _FAST_DIST or n != len(probs) or not n or any(
+        values[i] >= values[i + 1] for i in range(n - 1)
+    ) or any(v != v for v in values):
+        return Distribution(values, probs)
+    v = np.array(values, dtype=np.float64)
+    p = np.array(probs, dtype=np.float64)
+    v.setflags(write=False)
+    p.setflags(write=False)
+    d = Distribution.__new__(Distribution)
+    _set(d, "values", v)
+    _set(d, "probs", p)
+    _set(d, "_hash", None)
+    _set(d, "_mean", None)
+    _set(d, "_cum", None)
+    return d
 
 
 def suggest(name: str, candidates: Sequence[str], cutoff: float = 0.7) -> str | None:
@@ -461,8 +503,10 @@ class Build:
             hit = self._dist_cache.get(key)
             if hit is not None:
                 return hit
-        vals = self.values(field)
-        nums = self._numbers(form, field, vals)
+        if raw is not None and _NUMBERS.fullmatch(raw):  # the common case: plain numbers
+            nums = list(map(float, raw.split()))
+        else:
+            nums = self._numbers(form, field, self.values(field))
         if allow_point and len(nums) == 1:
             dist = Distribution.point(nums[0])
         else:
@@ -494,7 +538,7 @@ class Build:
                     self.span(field),
                 )
                 raise _Bad
-            dist = Distribution(nums[0::2], probs)
+            dist = distribution(nums[0::2], probs)
         if key is not None:
             self._dist_cache[key] = dist
         return dist

@@ -33,6 +33,7 @@ from __future__ import annotations
 import difflib
 import re
 from bisect import bisect_right
+from itertools import accumulate
 from collections.abc import Iterator
 
 from lark.lexer import Lexer
@@ -139,13 +140,8 @@ class Source:
     def line_starts(self) -> list[int]:
         """Offsets at which each line begins (line 1 at index 0)."""
         if self._starts is None:
-            starts = [0]
-            find = self.text.find
-            i = find("\n")
-            while i >= 0:
-                starts.append(i + 1)
-                i = find("\n", i + 1)
-            self._starts = starts
+            lengths = [len(x) + 1 for x in self.text.split("\n")]
+            self._starts = [0, *accumulate(lengths[:-1])]
         return self._starts
 
     def line_col(self, pos: int) -> tuple[int, int]:

@@ -285,3 +285,20 @@ def test_outcome_and_criteria_attributes_are_written_in_place() -> None:
     with warnings.catch_warnings():
         warnings.simplefilter("error", TaemsWarning)
         assert taems.loads(out) == s
+
+
+def test_comments_between_atoms_of_an_unknown_form_stay_put() -> None:
+    """A comment before a bare atom of an unknown form's list goes before that atom,
+    so formatting twice gives the same text (found by the messy-text property)."""
+    text = """(spec_newtaems
+   (
+ ("t1" ("rxrs")) ; end 97
+    "two words" ("-3" (O) (-1 "" -19))
+   )
+) ; end 101
+"""
+    once = quiet(format_text, text)
+    assert quiet(format_text, once) == once
+    lines = [x.strip() for x in once.splitlines()]
+    assert lines.index("; end 97") == lines.index('("t1" ("rxrs"))') + 1
+    assert lines.index('"two words"') == lines.index("; end 97") + 1
