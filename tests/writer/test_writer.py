@@ -293,7 +293,7 @@ def test_comments_between_atoms_of_an_unknown_form_stay_put() -> None:
     text = """(spec_newtaems
    (
  ("t1" ("rxrs")) ; end 97
-    "two words" ("-3" (O) (-1 "" -19))
+    "two words, and enough of them to break the line" ("-3" (O) (-1 "" -19))
    )
 ) ; end 101
 """
@@ -301,4 +301,5 @@ def test_comments_between_atoms_of_an_unknown_form_stay_put() -> None:
     assert quiet(format_text, once) == once
     lines = [x.strip() for x in once.splitlines()]
     assert lines.index("; end 97") == lines.index('("t1" ("rxrs"))') + 1
-    assert lines.index('"two words"') == lines.index("; end 97") + 1
+    words = '"two words, and enough of them to break the line"'
+    assert lines.index(words) == lines.index("; end 97") + 1
