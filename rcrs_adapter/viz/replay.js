@@ -174,7 +174,7 @@
     return `rgb(${r},${g},${b})`;
   }
   const PASS = { civilian: 0, police: 1, ambulance: 2, fire: 3 };
-  const AGENT_SCALE = { police: 1.3, ambulance: 1.0, fire: 0.7 };
+  const AGENT_SCALE = { police: 1.45, ambulance: 1.15, fire: 0.85 };
   function marker(c, kind, x, y, r) {
     c.beginPath();
     if (kind === "police") c.rect(x - r, y - r, 2 * r, 2 * r);
