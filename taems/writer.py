@@ -51,13 +51,15 @@ from __future__ import annotations
 import itertools
 import math
 import re
-from bisect import bisect_left
+from bisect import bisect_left, bisect_right
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 from taems.errors import InvalidStructure, Span, TaemsError
 from taems.grammar.builder import FLOAT_TYPES, INT_TYPES  # the reader's type tags, re-exported
+from taems.grammar.reader import GCPaused, parse
 from taems.model import (
     NLE,
     QAF_ALIASES,
@@ -76,6 +78,9 @@ from taems.model import (
     UnknownForm,
     Value,
 )
+
+if TYPE_CHECKING:  # pragma: no cover
+    from taems.grammar.lexer import Source, Tok
 
 __all__ = [
     "dumps",
@@ -512,7 +517,8 @@ def dumps(structure: TaskStructure) -> str:
     idempotent: ``dumps(loads(dumps(s))) == dumps(s)``. Comments are not written
     (they are not part of the model); :func:`format_text` keeps them.
     """
-    return _write(structure, [_form(f) for f in structure.forms])
+    with GCPaused():
+        return _write(structure, [_form(f) for f in structure.forms])
 
 
 # Field names the source may have used for a field the writer writes under ``key``:
@@ -538,54 +544,82 @@ class _Source:
     atom: bool = False
 
 
-class _Outline:
-    """Where every field of the source text was, from the reader's own tokenizer.
+def _source_lists(src: "Source", tokens: "Iterable[Tok]") -> list[_Source]:
+    """The parenthesised lists (with their atoms) of a run of tokens, as a tree."""
+    from taems.grammar.lexer import atom_offsets
 
-    The model keeps spans of forms, outcomes and attributes only; the outline gives
-    ``fmt`` the line of every field too, so a comment goes back before the field that
-    followed it.
+    text = src.text
+    top: list[_Source] = []
+    stack: list[_Source] = []
+    opened = []
+    for tok in tokens:
+        if tok.type in ("FORM", "OPEN"):
+            node = _Source(tok.head, Span(0, 0, 0, 0))
+            (stack[-1].children if stack else top).append(node)
+            stack.append(node)
+            opened.append((tok, node))
+        elif tok.type == "LEAF":
+            stack[-1].children.append(_Source(tok.head, src.span(tok.start_pos, tok.end_pos)))
+        elif tok.type == "RPAR":
+            stack.pop()
+        elif stack and tok.type == "STRING":
+            stack[-1].children.append(_Source(None, src.span(tok.start_pos, tok.end_pos), atom=True))
+        elif stack and tok.type == "ATOMS":
+            # One per atom the reader keeps (the comma rule drops a lone ',').
+            for start, end in atom_offsets(text, tok.start_pos, tok.end_pos):
+                if text[start:end].rstrip(","):
+                    stack[-1].children.append(_Source(None, src.span(start, end), atom=True))
+    for tok, node in opened:  # a list's end is known once it is closed
+        node.span = src.span(tok.start_pos, tok.end_pos)
+    return top
+
+
+def _outline(
+    text: str,
+    filename: str | None,
+    blocks: list[_Block],
+    comments: Sequence[tuple[int, str]],
+    has_version: bool,
+) -> int | None:
+    """Give every field of each form that has a comment inside it the span of its
+    source list (the model keeps spans of forms, outcomes and attributes only), so
+    the comment goes back before the field that followed it. Only those forms are
+    tokenized again: a form without a comment inside needs no more than its own span.
+
+    Returns the line of ``spec_version`` when comments before it stay above it (it
+    comes before every other form), else ``None``.
     """
+    from taems.grammar.lexer import Source, tokenize
 
-    def __init__(self, text: str, filename: str | None) -> None:
-        from taems.grammar.lexer import Source, atom_offsets, tokenize
-
-        src = Source(text, filename)
-        top: list[_Source] = []
-        stack: list[_Source] = []
-        opened = []
-        for tok in tokenize(src):
-            if tok.type in ("FORM", "OPEN"):
-                node = _Source(tok.head, Span(0, 0, 0, 0))
-                (stack[-1].children if stack else top).append(node)
-                stack.append(node)
-                opened.append((tok, node))
-            elif tok.type == "LEAF":
-                stack[-1].children.append(_Source(tok.head, src.span(tok.start_pos, tok.end_pos)))
-            elif tok.type == "RPAR":
-                stack.pop()
-            elif stack and tok.type == "STRING":
-                stack[-1].children.append(_Source(None, src.span(tok.start_pos, tok.end_pos), atom=True))
-            elif stack and tok.type == "ATOMS":
-                # One per atom the reader keeps (the comma rule drops a lone ',').
-                for start, end in atom_offsets(text, tok.start_pos, tok.end_pos):
-                    if text[start:end].rstrip(","):
-                        stack[-1].children.append(_Source(None, src.span(start, end), atom=True))
-        for tok, node in opened:  # a list's end is known once it is closed
-            node.span = src.span(tok.start_pos, tok.end_pos)
-        self.forms = {(n.span.line, n.span.col): n for n in top}
-        version = next((n for n in top if n.head == "spec_version"), None)
-        first = min((n.span.line for n in top if n.head != "spec_version"), default=None)
-        # Comments before spec_version stay above it, unless it comes after a form.
-        self.version_line = (
-            version.span.line if version and (first is None or version.span.line < first) else None
-        )
-
-    def anchor(self, block: _Block) -> None:
-        if block.span is None:
-            return
-        source = self.forms.get((block.span.line, block.span.col))
-        if source is not None:
-            _anchor(block, source)
+    src = Source(text, filename)
+    starts = src.line_starts
+    forms = [b for b in blocks if b.span is not None]  # in source order
+    ranges = [
+        (starts[b.span.line - 1] + b.span.col - 1, starts[b.span.end_line - 1] + b.span.end_col - 1)  # type: ignore[union-attr]
+        for b in forms
+    ]
+    begins = [r[0] for r in ranges]
+    lines = text.split("\n")
+    commented: set[int] = set()
+    for line, raw in comments:
+        pos = starts[line - 1] + len(lines[line - 1]) - len(raw)
+        i = bisect_right(begins, pos) - 1
+        if i >= 0 and pos < ranges[i][1]:
+            commented.add(i)
+    for i in sorted(commented):
+        (source,) = _source_lists(src, tokenize(src, start=ranges[i][0], end=ranges[i][1]))
+        _anchor(forms[i], source)
+    if not has_version:
+        return None
+    # spec_version is the one top-level form without a block: in a gap between forms.
+    gaps = zip([0, *(r[1] for r in ranges)], [*begins, len(text)])
+    for a, b in gaps:
+        if text.find("spec_version", a, b) >= 0:
+            found = [t for t in tokenize(src, start=a, end=b) if t.type == "FORM"]
+            if found:
+                line = src.line_col(found[0].start_pos)[0]
+                return line if not forms or line < forms[0].span.line else None  # type: ignore[union-attr]
+    return None  # pragma: no cover - a structure read from text has its version's form
 
 
 def _anchor(block: _Block, source: _Source) -> None:
@@ -629,19 +663,18 @@ def format_text(text: str, *, filename: str | None = None, lenient: bool = False
         The text does not read (a syntax error, a malformed field); its
         ``diagnostics`` are the reader's.
     """
-    from taems.grammar.reader import parse
-
     structure, diagnostics = parse(text, filename=filename, lenient=lenient, validate=False)
     if structure is None:
         errors = [d for d in diagnostics if d.severity == "error"]
         first = errors[0]
         raise TaemsError(first.message, span=first.span, code=first.code, diagnostics=diagnostics)
-    outline = _Outline(text, filename)
-    blocks = [_form(f) for f in structure.forms]
-    for block in blocks:
-        outline.anchor(block)
-    before_version, tail = _attach(structure.comments, text.splitlines(), blocks, outline.version_line)
-    return _write(structure, blocks, before_version, tail)
+    with GCPaused():
+        blocks = [_form(f) for f in structure.forms]
+        version_line = _outline(
+            text, filename, blocks, structure.comments, structure.version is not None
+        )
+        before_version, tail = _attach(structure.comments, text.splitlines(), blocks, version_line)
+        return _write(structure, blocks, before_version, tail)
 
 
 def _attach(

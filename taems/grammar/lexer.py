@@ -232,19 +232,22 @@ def _describe(ch: str) -> str:
     return repr(ch)
 
 
-def tokenize(src: Source, *, groups: bool = False) -> Iterator[Tok]:
+def tokenize(
+    src: Source, *, groups: bool = False, start: int = 0, end: int | None = None
+) -> Iterator[Tok]:
     """The tokens of ``src``; raise :class:`TaemsSyntaxError` on a structural error.
 
     By default every list is ``FORM``/``OPEN`` ... ``RPAR`` or a ``LEAF`` (what tools
     walking the text want); ``groups=True`` (the parser's setting) also gives a list of
-    ``LEAF`` lists as one token, ``GROUP`` inside a form and ``FORM`` with its
-    ``items`` filled at the top level.
+    lists as one token, ``GROUP`` inside a form and ``FORM`` with its ``items`` filled
+    at the top level. ``start`` and ``end`` tokenize only ``text[start:end]`` (which
+    must begin and end between forms), positions staying those of the whole text.
     """
     text = src.text
     comments = src.comments
     stack: list[Tok] = []
     push, pop = stack.append, stack.pop
-    for m in _MASTER.finditer(text):
+    for m in _MASTER.finditer(text, start, len(text) if end is None else end):
         kind = m.lastindex
         if kind == 1:  # a list of lists of atoms and lists of those: one token
             head = m.group(2)

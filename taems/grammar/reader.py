@@ -54,7 +54,7 @@ from taems.model import TaskStructure
 from taems.model.validate import check
 from taems.model.validate import exception as validation_error
 
-__all__ = ["loads", "load", "parse", "read_text", "TaemsReadError", "grammar_text"]
+__all__ = ["loads", "load", "parse", "read_text", "TaemsReadError", "grammar_text", "GCPaused"]
 
 _LOCK = threading.Lock()
 _BUILDER = Builder()
@@ -137,8 +137,8 @@ def _translate(err: UnexpectedInput, src: Source) -> TaemsSyntaxError:
     return TaemsSyntaxError(msg, span=src.span(pos, max(end, pos + 1)), code="E100")
 
 
-class _GCPaused:
-    """Python's cyclic garbage collector paused while a file is read.
+class GCPaused:
+    """Python's cyclic garbage collector paused while a file is read (or written).
 
     Reading allocates a few hundred thousand small objects, none of them in a
     reference cycle (refcounting frees them all); with the collector on, its passes
@@ -153,15 +153,15 @@ class _GCPaused:
 
     def __enter__(self) -> None:
         with self._lock:
-            if _GCPaused._depth == 0:
-                _GCPaused._was_enabled = gc.isenabled()
+            if GCPaused._depth == 0:
+                GCPaused._was_enabled = gc.isenabled()
                 gc.disable()
-            _GCPaused._depth += 1
+            GCPaused._depth += 1
 
     def __exit__(self, *exc: object) -> None:
         with self._lock:
-            _GCPaused._depth -= 1
-            if _GCPaused._depth == 0 and _GCPaused._was_enabled:
+            GCPaused._depth -= 1
+            if GCPaused._depth == 0 and GCPaused._was_enabled:
                 gc.enable()
 
 
@@ -173,7 +173,7 @@ def _run(
     Returns the structure (``None`` on any error), every diagnostic in source order,
     and the exception that :func:`loads` raises (``None`` when all is well).
     """
-    with _GCPaused():
+    with GCPaused():
         return _read(text, filename, lenient, validate)
 
 
