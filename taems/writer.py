@@ -309,13 +309,12 @@ def _outcome(o: Outcome, unnamed: bool) -> _Block:
     block.line("density", number(o.density))
     block.line("quality_distribution", distribution(o.quality))
     block.line("duration_distribution", distribution(o.duration))
-    if o.cost != _ZERO:
-        block.line("cost_distribution", distribution(o.cost))
+    cost = distribution(o.cost)
+    if cost != "0 1":  # zero cost with certainty is the default (cheaper than numpy's ==)
+        block.line("cost_distribution", cost)
     _attributes(block, o.attributes)  # the outcome's own unknown fields, in place
     return block
 
-
-_ZERO = Distribution.point(0.0)
 
 
 def _task(t: Task) -> _Block:
