@@ -9,9 +9,12 @@ resources, comments), and times in one run, best of ``--repeat``:
 * ``json.loads`` of an equivalent JSON document (the same forms as objects).
 
 With ``--plain`` it also times a plain lark LALR parse of the same text with lark's
-standard lexer into a parse tree (no model), the baseline the issue quotes.
+standard lexer into a parse tree (no model), the baseline the issue quotes. With
+``--write`` it also times the writer: ``dumps`` of the structure, and ``format_text``
+(``taems fmt``) of the text as generated and with a ``; note`` comment ending every
+tenth line (so most forms have a comment inside).
 
-Usage: ``python benchmarks/parse.py [--mb 2] [--repeat 3] [--seed 0] [--plain]``.
+Usage: ``python benchmarks/parse.py [--mb 2] [--repeat 3] [--seed 0] [--plain] [--write]``.
 """
 
 from __future__ import annotations
@@ -143,6 +146,7 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3, help="runs per measurement (best is kept)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--plain", action="store_true", help="also time plain lark into a parse tree")
+    ap.add_argument("--write", action="store_true", help="also time dumps and format_text")
     args = ap.parse_args()
 
     text, objs = generate(int(args.mb * 1e6), np.random.default_rng(args.seed))
@@ -164,6 +168,18 @@ def main() -> None:
         plain = Lark(PLAIN_GRAMMAR, parser="lalr")
         plain_wall, plain_cpu, _ = best_of(args.repeat, lambda: plain.parse(text))
         rows.append(("plain lark -> parse tree", plain_wall, plain_cpu))
+    if args.write:
+        from taems.writer import dumps, format_text
+
+        noted = "\n".join(
+            line + " ; note" if i % 10 == 9 else line for i, line in enumerate(text.split("\n"))
+        )
+        dumps_wall, dumps_cpu, _ = best_of(args.repeat, lambda: dumps(structure))
+        rows.append(("dumps (model -> text)", dumps_wall, dumps_cpu))
+        fmt_wall, fmt_cpu, _ = best_of(args.repeat, lambda: format_text(text))
+        rows.append(("format_text", fmt_wall, fmt_cpu))
+        noted_wall, noted_cpu, _ = best_of(args.repeat, lambda: format_text(noted))
+        rows.append(("format_text, 10% ; note", noted_wall, noted_cpu))
     rows.append(("json.loads", json_wall, json_cpu))
     outcomes = sum(len(m.outcomes) for m in structure.methods.values())
     nodes = len(structure.forms) + outcomes
