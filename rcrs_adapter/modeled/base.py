@@ -97,10 +97,6 @@ class Router:
         """Plain travel distance (mm) from ``source`` to every reachable area."""
         return self._planner.distances(source)[0]
 
-    def distance(self, source: EntityId, target: EntityId) -> float:
-        """Plain travel distance (mm) from ``source`` to ``target``."""
-        return self._planner.distances(source)[0].get(target, math.inf)
-
     def path(self, source: EntityId, target: EntityId) -> tuple[EntityId, ...] | None:
         """Area ids from ``source`` to ``target`` inclusive, or None if unreachable."""
         if source == target:
@@ -178,9 +174,6 @@ class Outbox:
     def withdraw(self, kind: type, entity: EntityId) -> None:
         self._pending.pop((kind, entity), None)
 
-    def __contains__(self, key: tuple[type, EntityId]) -> bool:
-        return key in self._pending
-
     def keys(self) -> list[tuple[type, EntityId]]:
         return list(self._pending)
 
@@ -237,7 +230,6 @@ class ModeledAgent:
         self._set_aside: dict[EntityId, int] = {}
         self._cluster: frozenset[EntityId] | None = None
         self._free_cache: dict[EntityId, tuple[tuple, list]] = {}
-        self._searching: tuple[EntityId, ...] = ()
         self._looked_into: set[EntityId] = set()
         #: (cycle, x, y) where civilians' calls were heard lately
         self._calls: list[tuple[int, float, float]] = []
@@ -281,17 +273,24 @@ class ModeledAgent:
         action = self.decide()
         self._moving = isinstance(action, Move)
         commands: list[Command] = [] if action is None else [action]
-        for key in [k for k in self.outbox.keys() if k[0] is protocol.BlockadeMessage and k[1] in self.memory.gone]:
-            self.outbox.withdraw(*key)
+        speak = self._speak()
+        if speak is not None:
+            commands.append(speak)
+        return commands
+
+    def _speak(self) -> Speak | None:
+        """The cycle's voice message: requests for blockades seen gone are dropped,
+        and with a PF in voice range every pending request is due at once."""
+        for key in self.outbox.keys():
+            if key[0] is protocol.BlockadeMessage and key[1] in self.memory.gone:
+                self.outbox.withdraw(*key)
         police_near = self.kind != "police" and any(
             v.kind == "police" and self.memory.seen_now(v.id)
             and math.hypot(v.x - self.point[0], v.y - self.point[1]) < self.voice_range_mm
             for v in self.memory.humans.values()
         )
         data = self.outbox.next_message(self.time, listener=protocol.BlockadeMessage if police_near else None)
-        if data is not None:
-            commands.append(Speak(VOICE, data))
-        return commands
+        return None if data is None else Speak(VOICE, data)
 
     def trace(self) -> dict[str, object] | None:
         """This cycle's decision record for the run log (None when nothing to say)."""
@@ -328,12 +327,9 @@ class ModeledAgent:
 
     def _update_stuck(self, me: HumanView) -> None:
         point = (me.x, me.y)
-        if self._moving and self._last_point is not None and math.dist(point, self._last_point) < 1000:
-            self._still_cycles += 1
-        elif not self._moving:
-            pass
-        else:
-            self._still_cycles = 0
+        if self._moving and self._last_point is not None:
+            # moved less than a metre since last cycle's Move: one more still cycle
+            self._still_cycles = self._still_cycles + 1 if math.dist(point, self._last_point) < 1000 else 0
         self._last_point = point
 
     def trapped_in(self) -> BlockadeView | None:
@@ -463,7 +459,6 @@ class ModeledAgent:
         target = self.router.nearest(self.position, doors)
         if target is None:
             return Rest()
-        self._searching = tuple(doors[target])
         return self.travel(target)
 
     def route_open(self, target: EntityId) -> bool:
@@ -620,11 +615,6 @@ class ModeledAgent:
             now=self.time,
             repeats=repeats,
         )
-
-
-def nearest_by_distance(point: tuple[float, float], items: Iterable[tuple[EntityId, float, float]]) -> EntityId | None:
-    best = min(((math.hypot(x - point[0], y - point[1]), i) for i, x, y in items), default=None)
-    return None if best is None else best[1]
 
 
 def edge_between(static_map: StaticMap, a: EntityId, b: EntityId):  # noqa: ANN202
