@@ -59,9 +59,12 @@ def test_cookbook_reads_completely(corpus_dir: Path) -> None:
 
 
 def test_cookbook_validates(corpus_dir: Path) -> None:
-    """The README: cookbook.ctaems parses AND validates (taems.load runs validation)."""
-    structure = taems.load(corpus_dir / COOKBOOK)
+    """The README: cookbook.ctaems parses AND validates (taems.load runs validation);
+    validation warns about the one task whose window is empty along its path (W214)."""
+    with pytest.warns(TaemsWarning) as caught:
+        structure = taems.load(corpus_dir / COOKBOOK)
     assert len(structure.methods) == 43
+    assert [w.message.diagnostic.code for w in caught] == ["W214"]
 
 
 @pytest.mark.parametrize("name", sorted(SMALL), ids=lambda n: Path(n).stem)
