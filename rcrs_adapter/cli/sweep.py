@@ -31,11 +31,12 @@ def run(args: argparse.Namespace) -> int:
     out = args.out or args.spec.with_suffix(".jsonl")
     try:
         spec = load_sweep_spec(args.spec)
-        before = len(read_rows(out)) if out.exists() else 0
+        wanted = {r.key for r in spec.runs}
+        done = {(r["scenario"], r["agents"], r["configuration"], r["replicate"]) for r in read_rows(out)}
         with executor_from_args(args) as ex:
             rows = run_sweep(spec.runs, executor=ex, out=out, progress=True)
     except (SimError, OSError, ValueError) as err:
         print(f"rcrs sweep: error: {err}", file=sys.stderr)
         return 1
-    print(f"{spec.name}: {len(rows)} runs ({len(spec.runs) - min(before, len(spec.runs))} run now) -> {out}")
+    print(f"{spec.name}: {len(rows)} runs ({len(wanted - done)} run now) -> {out}")
     return 0
