@@ -6,7 +6,7 @@ Kernel -> agent:
 
 * :func:`static_map_from_entities`: KAConnectOK's entities and config become the
   :class:`~rcrs_adapter.sim.api.StaticMap` (areas by ascending id, the platoon
-  agents, the config exactly as the kernel sent it);
+  agents with their start ``(area, x, y)``, the config exactly as the kernel sent it);
 * :class:`Perceiver`: one per agent; it merges each KASense ChangeSet into what
   the agent was told so far (a ChangeSet holds only changed properties) and
   builds the :class:`~rcrs_adapter.sim.api.Observation`: ``me`` (exact),
@@ -126,16 +126,31 @@ def _static_area(entity: m.EntityData) -> StaticArea:
 
 def static_map_from_entities(entities: Iterable[m.EntityData], config: Mapping[str, str]) -> StaticMap:
     """What an agent knows at connect time, from KAConnectOK: the areas (ascending
-    id), the platoon agents (id -> kind) and the config as sent. Entities of other
-    types (the World, blockades, civilians) are left out, as in the simulator."""
+    id), the platoon agents (id -> kind) with their start position, x and y (as RCRS's
+    ``StandardAgentRegistrar`` sends them; an agent sent without a position is left
+    out of ``agent_positions``) and the config as sent. Entities of other types (the
+    World, blockades, civilians) are left out, as in the simulator."""
     areas: dict[EntityId, StaticArea] = {}
     agents: dict[EntityId, str] = {}
+    placed: dict[EntityId, Mapping[int, Any]] = {}
     for entity in sorted(entities, key=lambda e: e.id):
         if entity.urn in AREA_ENTITIES:
             areas[entity.id] = _static_area(entity)
         elif entity.urn in HUMAN_ENTITIES and entity.urn != Entity.CIVILIAN:
             agents[entity.id] = ENTITY_KINDS[Entity(entity.urn)]
-    return StaticMap(areas=areas, agents=agents, config=dict(config))
+            if entity.properties.get(P.POSITION) is not None:
+                placed[entity.id] = entity.properties
+    return StaticMap(areas=areas, agents=agents, config=dict(config),
+                     agent_positions={a: _start_position(props, areas) for a, props in placed.items()})
+
+
+def _start_position(props: Mapping[int, Any], areas: Mapping[EntityId, StaticArea]) -> tuple[EntityId, float, float]:
+    """An agent's ``(area, x, y)`` at connect time; a point not sent is its area's."""
+    area = int(props[P.POSITION])
+    if props.get(P.X) is not None and props.get(P.Y) is not None:
+        return area, float(props[P.X]), float(props[P.Y])
+    known = areas.get(area)
+    return (area, known.x, known.y) if known is not None else (area, 0.0, 0.0)
 
 
 class Perceiver:

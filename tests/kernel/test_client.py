@@ -89,7 +89,9 @@ def normal_map(static_map: StaticMap) -> StaticMap:
         edges = tuple(dataclasses.replace(e, start=tuple(map(_whole, e.start)), end=tuple(map(_whole, e.end)))
                       for e in area.edges)
         areas[area_id] = dataclasses.replace(area, x=_whole(area.x), y=_whole(area.y), edges=edges)
-    return StaticMap(areas=areas, agents=dict(sorted(static_map.agents.items())), config=dict(static_map.config))
+    positions = {a: (area, _whole(x), _whole(y)) for a, (area, x, y) in sorted(static_map.agent_positions.items())}
+    return StaticMap(areas=areas, agents=dict(sorted(static_map.agents.items())), config=dict(static_map.config),
+                     agent_positions=positions)
 
 
 def normal_command(command):
@@ -147,6 +149,9 @@ def test_agents_know_the_map_the_simulator_gives(default_game):
     got = normal_map(maps[0])
     assert got.agents == expected.agents
     assert got.areas == expected.areas
+    # every platoon agent's start (area, x, y), as the simulator hands it, up to whole mm
+    assert got.agent_positions == expected.agent_positions
+    assert set(got.agent_positions) == set(expected.agents) and expected.agent_positions
     assert got.config["kernel.agents.think-time"] == "10000"
     assert got.config["kernel.timesteps"] == "6"
     mine = {"kernel.agents.think-time", "kernel.timesteps"}  # the kernel's own

@@ -38,6 +38,7 @@ def test_static_map_from_the_connect_entities():
     static = static_map_from_entities(reversed(ENTITIES), CONFIG)
     assert list(static.areas) == [10, 11, 12]
     assert static.agents == {20: "police", 21: "ambulance"}
+    assert static.agent_positions == {20: (10, 100.0, 200.0), 21: (11, 1500.0, 500.0)}
     road, refuge, hydrant = static.areas[10], static.areas[11], static.areas[12]
     assert (road.kind, refuge.kind, hydrant.kind) == ("road", "refuge", "hydrant")
     assert road.edges[1] == StaticEdge((1000.0, 0.0), (1000.0, 1000.0), 11) and road.edges[0].neighbour is None
@@ -46,6 +47,16 @@ def test_static_map_from_the_connect_entities():
     assert (refuge.floors, refuge.building_code, refuge.bed_capacity) == (2, 1, 50)
     assert static.refuges() == (11,)
     assert static.config == CONFIG
+
+
+def test_agent_positions_skip_the_unplaced_and_fall_back_to_the_area():
+    road = ENTITIES[1]
+    police = m.EntityData(Entity.POLICE_FORCE, 20, {P.POSITION: 10})  # no x, y: the area's point
+    fire = m.EntityData(Entity.FIRE_BRIGADE, 22, {P.X: 5, P.Y: 6})  # no position: not placed
+    civilian = m.EntityData(Entity.CIVILIAN, 30, {P.POSITION: 10, P.X: 1, P.Y: 2})
+    static = static_map_from_entities([civilian, fire, police, road], {})
+    assert static.agents == {20: "police", 22: "fire"}
+    assert static.agent_positions == {20: (10, 500.0, 500.0)}
 
 
 def sense(t: int, changes=(), deletes=(), hearing=()):
