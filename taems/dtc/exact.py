@@ -22,7 +22,7 @@ from typing import Any
 from taems.dtc.criteria import resolve_criteria
 from taems.dtc.pipeline import rate_schedules
 from taems.dtc.problem import Problem, compile_problem
-from taems.dtc.schedule import ENUM_LIMIT, Evaluation, all_orders, evaluate, order, plan_methods, prepare, refine
+from taems.dtc.schedule import FINAL_ENUM_LIMIT, Evaluation, all_orders, evaluate, order, plan_methods, prepare, refine
 from taems.dtc.types import Schedule
 from taems.errors import NoFeasibleSchedule
 from taems.model import qaf as qafs
@@ -95,7 +95,7 @@ def exact(
     agent: str | None = None,
     root: str | None = None,
     max_plans: int = 200_000,
-    enum_limit: int = ENUM_LIMIT,
+    enum_limit: int = FINAL_ENUM_LIMIT,
 ) -> list[Schedule]:
     """Every alternative in every order, rated: the reference for :func:`schedule`.
 
@@ -106,6 +106,10 @@ def exact(
         As for :func:`taems.dtc.schedule`.
     max_plans : int
         Refuse (``TooLarge``) when more plans than this would be evaluated.
+    enum_limit : int
+        Plans whose joint outcome space is at most this large are evaluated exactly
+        (the default is the scheduler's final-evaluation limit, so every plan the
+        reference compares is evaluated exactly where the scheduler's kept ones are).
 
     Returns
     -------

@@ -31,7 +31,7 @@ __all__ = ["schedule", "rate_schedules", "diagnose", "MAX_CHUNKS"]
 
 #: When none of the K best root alternatives earns quality once evaluated, up to this
 #: many groups of K (in estimated order) are tried before giving up.
-MAX_CHUNKS = 3
+MAX_CHUNKS = 2
 
 
 def schedule(
@@ -93,13 +93,12 @@ def schedule(
     if fast is not None:
         return fast
     found = _search(problem, options, alternatives, node_cap, enum_limit)
-    if found is None and node_cap is not None:
-        found = _search(problem, options, alternatives, node_cap * 4, enum_limit)
     if found is None:
         why = diagnose(problem)
-        if node_cap is not None:
-            why = (f"the focused search (node_cap={node_cap}, then {node_cap * 4}) found no alternative "
-                   f"that earns quality; node_cap=None searches them all. {why}")
+        if node_cap is not None or alternatives is not None:
+            why = (f"the focused search (node_cap={node_cap}, the best {MAX_CHUNKS} groups of "
+                   f"{alternatives} root alternatives) found none that earns quality; "
+                   f"node_cap=None and alternatives=None search them all. {why}")
         raise NoFeasibleSchedule(why)
     return found
 

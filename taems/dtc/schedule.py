@@ -38,6 +38,8 @@ __all__ = ["Evaluation", "evaluate", "order", "refine", "all_orders", "ENUM_LIMI
 ENUM_LIMIT = 4096
 #: Largest joint outcome space enumerated for the final evaluation of a kept plan.
 FINAL_ENUM_LIMIT = 32768
+#: Scenario-method evaluations an order search may spend per start (sets the effort).
+SEARCH_WORK = 200_000
 
 Plan = tuple[tuple[int, ...], ...]
 
@@ -367,20 +369,24 @@ def _local_search(
     improved = True
     while improved and budget > 0:
         improved = False
-        moves = []
+        # adjacent swaps, then one adjacent swap on each of two agents at once, then
+        # longer moves of one method
+        moves: list[tuple[int, ...]] = []
         for a, seq in enumerate(best.plan):
-            n = len(seq)
-            for dist in range(1, n):
-                for i in range(n):
-                    for j in (i - dist, i + dist):
-                        if 0 <= j < n:
-                            moves.append((a, i, j))
-        # then one adjacent swap on each of two agents at once
+            for i in range(len(seq) - 1):
+                moves.append((a, i, i + 1))
         for a in range(len(best.plan)):
             for b in range(a + 1, len(best.plan)):
                 for i in range(len(best.plan[a]) - 1):
                     for j in range(len(best.plan[b]) - 1):
                         moves.append((a, i, i + 1, b, j, j + 1))
+        for a, seq in enumerate(best.plan):
+            n = len(seq)
+            for dist in range(1, n):
+                for i in range(n):
+                    for j in (i - dist, i + dist):
+                        if 0 <= j < n and not (dist == 1 and j == i + 1):
+                            moves.append((a, i, j))
         for move in moves:
             if budget <= 0:
                 break
@@ -440,10 +446,13 @@ def order(
                 plans.append(p)
     small = len(prep.methods) <= search_size
     few = None
+    # the effort follows the cost of one evaluation: scenarios x methods
+    size = engine.joint_size(problem, prep.methods, with_cost=False)
+    work = (size if size <= enum_limit else 64) * max(1, len(prep.methods))
     if not small:
         plans = plans[:2]  # large alternatives: the two main rules only, no search
     elif search and prep.sensitive:
-        few = all_orders(problem, prep, limit=exhaustive_orders)
+        few = all_orders(problem, prep, limit=min(exhaustive_orders, max(4, SEARCH_WORK // work)))
         if few is not None:
             plans = few
     evals = [evaluate(problem, p, enum_limit=enum_limit, cache=cache) for p in plans]
@@ -451,10 +460,9 @@ def order(
     if search and prep.sensitive and small and few is None:
         # local search from each rule's plan (multi-start), best result kept; plans
         # evaluated by propagation (large outcome spaces) get a short search
-        enumerable = engine.joint_size(problem, prep.methods, with_cost=False) <= enum_limit
-        starts = sorted(evals, key=lambda e: e.key)[: None if enumerable else 1]
+        starts = sorted(evals, key=lambda e: e.key)[: 4 if work <= 5_000 else 1]
         for ev in starts:
-            budget = max_swaps if enumerable else max(6, max_swaps // 12)
+            budget = int(min(max_swaps, max(12, SEARCH_WORK // work)))
             got = _local_search(problem, prep, ev, budget=budget, enum_limit=enum_limit, cache=cache)
             if got.key < best.key:
                 best = got

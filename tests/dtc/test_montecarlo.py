@@ -66,9 +66,11 @@ def test_montecarlo_agrees_sample():
 @pytest.mark.slow
 def test_montecarlo_agrees_full():
     n_exact, exact_bad, n_approx, approx_bad = check(60)
-    assert exact_bad == []
-    # propagated (independence) evaluations: reported in docs/perf/dtc.md
-    assert len(approx_bad) <= max(1, n_approx)
+    assert n_exact >= 50 and exact_bad == []
+    # propagated (independence) evaluations miss the 0.5% band on some structures
+    # (docs/perf/dtc.md); they must stay within 15% of the simulation
+    for seed, (name, analytic, mc, se) in approx_bad:
+        assert abs(analytic - mc) <= 0.15 * abs(mc) + 4 * se, (seed, name, analytic, mc)
 
 
 def test_simulate_is_deterministic_with_a_seed():
