@@ -4,7 +4,8 @@ The keys live in the scenario's config namespace under ``modeled.`` so they can 
 set like any simulator key (``rcrs run --set modeled.pf.near_distance_mm=15000``, a
 sweep's ``overrides``, or a ``.cfg`` file in a scenario's ``config/``). Agents read
 them from the configuration the simulator hands them (:attr:`StaticMap.config`);
-keys that are absent take the defaults below. :data:`KEYS` documents each one;
+keys that are absent take the defaults below (:func:`register` makes the
+``modeled.`` prefix agent-visible, so overrides do reach the agents). :data:`KEYS` documents each one;
 ``docs/adapter.md`` has the same table with the reasons.
 
 Examples
@@ -189,11 +190,14 @@ def default_config_values() -> dict[str, str]:
 
 def register() -> None:
     """Declare the ``modeled.*`` keys to the simulator's config registry, so they
-    can be given as overrides (``--set``, sweeps) and agents see their defaults."""
+    can be given as overrides (``--set``, sweeps), and their prefix as agent-visible,
+    so the values (defaults or overrides) reach the agents' ``StaticMap.config``."""
     from rcrs_adapter.sim.config import register_keys
+    from rcrs_adapter.sim.env import register_agent_config_prefix
 
     typed: dict[str, object] = {}
     for f in fields(ModeledConfig):
         value = getattr(ModeledConfig, f.name)
         typed[PREFIX + _KEY_OF_FIELD[f.name]] = _format(value) if isinstance(value, tuple) else value
     register_keys(typed, module="rcrs_adapter.modeled")
+    register_agent_config_prefix(PREFIX)

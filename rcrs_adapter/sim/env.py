@@ -25,7 +25,8 @@ Randomness: one stream per module, ``random_stream(seed, name)`` of
 :mod:`rcrs_adapter.sim.scenario` (names ``gis``, ``collapse``, ``traffic``,
 ``damage``, ``comms``, ``civilians``; each agent's factory seed from
 ``agent:<id>``), so adding an agent shifts no collapse draw. The seed defaults
-to the config's ``random.seed``.
+to the config's ``random.seed``; the optional ``collapse.seed`` key seeds the
+earthquake (``gis`` and ``collapse``) apart from the rest.
 """
 
 from __future__ import annotations
@@ -72,13 +73,37 @@ from rcrs_adapter.sim.scenario import Scenario, load_scenario, random_stream
 from rcrs_adapter.sim.score import Scores, scores_of
 from rcrs_adapter.sim.world import World
 
-__all__ = ["MILESTONES", "RescueEnv", "RunResult", "run_episode", "agent_seed", "AGENT_CONFIG_PREFIXES"]
+__all__ = ["MILESTONES", "RescueEnv", "RunResult", "run_episode", "agent_seed", "AGENT_CONFIG_PREFIXES",
+           "register_agent_config_prefix", "agent_config_prefixes"]
 
 #: Milestone keys (SPEC section 7), each a cycle or None.
 MILESTONES = ("first_civilian", "first_fire_brigade", "first_ambulance", "first_rescue",
               "all_rescued", "all_delivered")
 #: Config an agent may see at start (RCRS's StandardAgentRegistrar filters likewise).
 AGENT_CONFIG_PREFIXES = ("kernel.agents.", "kernel.timesteps", "comms.", "clear.", "perception.")
+_extra_agent_prefixes: list[str] = []
+
+
+def register_agent_config_prefix(prefix: str) -> None:
+    """Let agents see the config keys starting with ``prefix`` (besides
+    :data:`AGENT_CONFIG_PREFIXES`) in :attr:`StaticMap.config`: a module that
+    registers agent-side keys (``register_keys``) calls this so their overrides
+    reach the agents. Registering a prefix twice is harmless.
+
+    >>> register_agent_config_prefix("example.agent.")
+    >>> "example.agent." in agent_config_prefixes()
+    True
+    """
+    if not prefix:
+        raise ValueError("an agent config prefix must not be empty")
+    if prefix not in AGENT_CONFIG_PREFIXES and prefix not in _extra_agent_prefixes:
+        _extra_agent_prefixes.append(prefix)
+
+
+def agent_config_prefixes() -> tuple[str, ...]:
+    """The prefixes of the config keys agents see: RCRS's and the registered ones."""
+    return AGENT_CONFIG_PREFIXES + tuple(_extra_agent_prefixes)
+
 
 # the engine's own keys (traffic3 radii and speeds: RCRS hard-codes them); every other
 # key the engine reads is registered by rcrs_adapter.sim.config with RCRS's defaults
@@ -249,8 +274,8 @@ class RescueEnv:
         self.index = MapIndex(world)
         self.free_space = FreeSpace(world)
         self.perception = Perception(world, PerceptionParams.from_config(config), self.index)
-        self.rng = {name: random_stream(self.seed, name)
-                    for name in ("collapse", "traffic", "damage", "comms", "civilians")}
+        self.rng = {name: random_stream(self.seed, name) for name in ("traffic", "damage", "comms", "civilians")}
+        self.rng["collapse"] = random_stream(self.scenario.earthquake_seed(self.seed), "collapse")
         draw_speeds(world, self.move_params, self.rng["traffic"])
         self.time = 1
         self.scores = []
@@ -260,7 +285,7 @@ class RescueEnv:
         self._known_blockades: dict[EntityId, dict[EntityId, set[EntityId]]] = {
             h.id: {} for h in world.agents()}
         self._pending_injuries: CollapseResult | None = None
-        agent_config = {k: v for k, v in config.as_strings().items() if k.startswith(AGENT_CONFIG_PREFIXES)}
+        agent_config = {k: v for k, v in config.as_strings().items() if k.startswith(agent_config_prefixes())}
         self._static_map = world.static_map(agent_config)
         self.agents = {}
         if self.agent_factory is not None:
