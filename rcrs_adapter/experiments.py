@@ -97,8 +97,11 @@ def experiment_runs(
     cycles: int | None = None,
     agent_sets: Sequence[str] = AGENT_SETS,
     own_seed: bool = True,
+    fixed_earthquake: bool = False,
 ) -> list[RunSpec]:
-    """Every run of ``experiment`` (``robustness`` or ``scores``)."""
+    """Every run of ``experiment`` (``robustness`` or ``scores``). With
+    ``fixed_earthquake``, every run of a scenario has its own earthquake
+    (``collapse.seed`` = its ``random.seed``) and the replicates vary the rest."""
     base = scenarios or scenarios_dir()
     if experiment == "robustness":
         names: Sequence[str] = (ROBUSTNESS_SCENARIO,)
@@ -112,13 +115,15 @@ def experiment_runs(
         path = base / name
         if not path.is_dir():
             raise FileNotFoundError(f"no scenario folder {path} (regenerate with python -m rcrs_adapter.scenarios)")
-        own = _own_seed(path) if own_seed else None
+        scenario_seed = _own_seed(path)
+        own = scenario_seed if own_seed else None
+        fixed = (("collapse.seed", str(scenario_seed)),) if fixed_earthquake else ()
         for agents in agent_sets:
-            tags = (("experiment", experiment),)
+            tags = (("experiment", experiment), ("fixed_earthquake", fixed_earthquake))
             for rep in range(seeds):
-                runs.append(RunSpec(str(path), agents, rep, (), cycles, name=name, tags=tags))
+                runs.append(RunSpec(str(path), agents, rep, fixed, cycles, name=name, tags=tags))
             if own is not None:
-                runs.append(RunSpec(str(path), agents, OWN_SEED, (), cycles, name=name, seed=own, tags=tags))
+                runs.append(RunSpec(str(path), agents, OWN_SEED, fixed, cycles, name=name, seed=own, tags=tags))
     return runs
 
 
@@ -132,10 +137,13 @@ def run_experiment(
     cycles: int | None = None,
     progress: bool = False,
     on_result: Callable[[dict[str, Any]], None] | None = None,
+    fixed_earthquake: bool = False,
 ) -> dict[str, Any]:
     """Run (or resume) ``experiment`` and return its summary; with ``out``, write
-    ``rows.jsonl``, ``table.csv`` and ``figure.png`` there."""
-    runs = experiment_runs(experiment, seeds=seeds, scenarios=scenarios, cycles=cycles)
+    ``rows.jsonl``, ``table.csv`` and ``figure.png`` there. ``fixed_earthquake``:
+    see :func:`experiment_runs`."""
+    runs = experiment_runs(experiment, seeds=seeds, scenarios=scenarios, cycles=cycles,
+                           fixed_earthquake=fixed_earthquake)
     rows_path = None
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
@@ -148,8 +156,9 @@ def run_experiment(
     ]
     summary = summarise_robustness(rows) if experiment == "robustness" else summarise_scores(rows)
     summary["seeds"] = seeds
+    summary["fixed_earthquake"] = fixed_earthquake
     if out is not None:
-        write_outputs(summary, out)
+        write_outputs(summary, out, rows)
     return summary
 
 
@@ -309,8 +318,11 @@ def format_robustness(summary: Mapping[str, Any]) -> str:
 
 
 # --- files ------------------------------------------------------------------------------------
-def write_outputs(summary: Mapping[str, Any], out: Path) -> None:
-    """``table.csv`` and ``figure.png`` (rows.jsonl is written as runs finish)."""
+def write_outputs(summary: Mapping[str, Any], out: Path, rows: Sequence[Mapping[str, Any]]) -> None:
+    """``table.csv`` and ``figure.png`` (of ``rows``; rows.jsonl is written as runs
+    finish)."""
+    from rcrs_adapter.viz.mapplot import save_figure
+
     with open(out / "table.csv", "w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
         if summary["experiment"] == "scores":
@@ -332,48 +344,28 @@ def write_outputs(summary: Mapping[str, Any], out: Path) -> None:
                     paper = summary["paper"].get(key)
                     w.writerow([key, agents, s["mean"], s["ci95"][0], s["ci95"][1], s["cv"], s["runs"],
                                 s["never_reached"], s.get("own_seed"), paper[i] if paper else ""])
-    figure(summary).savefig(out / "figure.png", dpi=120)
+    save_figure(figure(summary, rows), out / "figure.png", dpi=120)
 
 
-def figure(summary: Mapping[str, Any]):  # noqa: ANN201 - matplotlib is optional
-    """The analogue of the paper's Fig. 9 (scores) or a milestone chart (robustness),
-    as a matplotlib Figure (object API, no pyplot state)."""
-    from matplotlib.figure import Figure
+def figure(summary: Mapping[str, Any], rows: Sequence[Mapping[str, Any]]):  # noqa: ANN201 - matplotlib is optional
+    """The analogue of the paper's Fig. 9 (scores: the paper's values as reference
+    ticks) or a milestone chart (robustness), drawn by
+    :func:`rcrs_adapter.viz.plots.metric_figure` from the replicate rows (the run
+    with the scenario's own seed is reported apart, not drawn)."""
+    from rcrs_adapter.viz.plots import metric_figure
 
-    fig = Figure(figsize=(8, 4.5), layout="constrained")
-    ax = fig.add_subplot()
-    colours = {"default": "#9e9e9e", "modeled": "#1f77b4"}
-    width = 0.38
+    replicates = [r for r in rows if int(r["replicate"]) != OWN_SEED]
+    seeds = summary.get("seeds", "?")
     if summary["experiment"] == "scores":
-        groups = [c["name"] for c in summary["configurations"]]
-        for i, agents in enumerate(AGENT_SETS):
-            stats = [c[agents] for c in summary["configurations"]]
-            _bars(ax, i, width, stats, colours[agents], agents)
-        for j, c in enumerate(summary["configurations"]):
-            paper = c.get("paper")
-            if paper:
-                ax.plot([j - width / 2], [paper["default"]], "k_", markersize=14)
-                ax.plot([j + width / 2], [paper["modeled"]], "k_", markersize=14)
-        ax.plot([], [], "k_", markersize=14, label="paper")
-        ax.set_ylabel("score (civilians alive + average health)")
-        ax.set_title(f"Score comparison, mean and 95% interval over {summary.get('seeds', '?')} seeds")
-    else:
-        groups = list(ROBUSTNESS_MILESTONES)
-        for i, agents in enumerate(AGENT_SETS):
-            stats = [summary["agents"][agents][k] for k in groups]
-            _bars(ax, i, width, stats, colours[agents], agents)
-        ax.set_ylabel("cycle first reached")
-        ax.set_title(f"Robustness milestones, mean and 95% interval over {summary.get('seeds', '?')} seeds")
-    ax.set_xticks(range(len(groups)), groups, rotation=20 if len(groups) > 4 else 0)
-    ax.legend(loc="best")
-    return fig
-
-
-def _bars(ax, index: int, width: float, stats: Sequence[Mapping[str, Any]], colour: str, label: str) -> None:  # noqa: ANN001
-    xs = [j + (index - 0.5) * width for j in range(len(stats))]
-    means = [s["mean"] if s["mean"] is not None else 0.0 for s in stats]
-    errs = [
-        [m - (s["ci95"][0] if s["ci95"][0] is not None else m) for m, s in zip(means, stats)],
-        [(s["ci95"][1] if s["ci95"][1] is not None else m) - m for m, s in zip(means, stats)],
-    ]
-    ax.bar(xs, means, width, yerr=errs, capsize=3, color=colour, label=label)
+        plotted = [{"scenario": r["scenario"], "agents": r["agents"], "score_paper": r.get("score_paper")}
+                   for r in replicates]
+        reference = {(name, agents): value for name, pair in PAPER_SCORES.items()
+                     for agents, value in zip(AGENT_SETS, pair)}
+        return metric_figure(plotted, "score_paper", reference=reference,
+                             title=f"Score comparison, mean and 95% interval over {seeds} seeds")
+    plotted = [{"scenario": key, "agents": r["agents"], "cycle": (r.get("milestones") or {}).get(key)}
+               for key in ROBUSTNESS_MILESTONES for r in replicates]
+    reference = {(key, agents): value for key, pair in PAPER_MILESTONES.items()
+                 for agents, value in zip(AGENT_SETS, pair)}
+    return metric_figure(plotted, "cycle", reference=reference,
+                         title=f"Robustness milestones, mean and 95% interval over {seeds} seeds")

@@ -31,6 +31,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--format", choices=("text", "json"), default="text")
     p.add_argument("--scenarios", type=Path, metavar="DIR", help="the scenario folders (default examples/scenarios)")
     p.add_argument("--cycles", type=int, metavar="N", help="override the horizon (for quick looks)")
+    p.add_argument("--fixed-earthquake", action="store_true",
+                   help="hold each scenario's own earthquake (collapse.seed = its random.seed) across "
+                        "replicates, varying the rest (default: replicates vary everything)")
     p.set_defaults(func=run)
 
 
@@ -51,6 +54,7 @@ def run(args: argparse.Namespace) -> int:
                 scenarios=args.scenarios,
                 cycles=args.cycles,
                 progress=True,
+                fixed_earthquake=args.fixed_earthquake,
             )
     except (SimError, OSError, ValueError) as err:
         print(f"rcrs experiment: error: {err}", file=sys.stderr)

@@ -27,7 +27,6 @@ class AmbulanceTeam(ModeledAgent):
     def __init__(self, *args, **kwargs) -> None:  # noqa: ANN002, ANN003
         super().__init__(*args, **kwargs)
         self.carrying: EntityId | None = None
-        self._loading: EntityId | None = None
 
     def decide(self) -> Command | None:
         self._track_load()
@@ -42,7 +41,6 @@ class AmbulanceTeam(ModeledAgent):
         target = self._nearest(self._to_carry())
         if target is not None:
             if target.position == self.position:
-                self._loading = target.id
                 self.reset_stuck()
                 return Load(target.id)
             return self.travel(target.position)
@@ -68,19 +66,19 @@ class AmbulanceTeam(ModeledAgent):
         return False
 
     def _track_load(self) -> None:
-        """Whether last cycle's Load worked: the civilian now rides in this AT."""
+        """Whether this AT carries a civilian, from what it perceives: a civilian
+        whose position is this AT. A Load sent is no proof (a real server refuses
+        commands silently), and a carried civilian seen anywhere else was unloaded."""
         obs = self.observation
         assert obs is not None
-        for view in obs.changes.values():
-            if isinstance(view, HumanView) and view.position == self.id:
-                self.carrying = view.id
-        if self._loading is not None:
-            refused = any(isinstance(r.command, Load) for r in obs.rejected)
-            if not refused and self.carrying is None:
-                self.carrying = self._loading
-            self._loading = None
-        if self.carrying is not None and any(isinstance(r.command, Unload) for r in obs.rejected):
-            pass  # the unload was refused: still carrying, retry
+        carried = [view.id for view in obs.changes.values()
+                   if isinstance(view, HumanView) and view.position == self.id]
+        if carried:
+            self.carrying = min(carried)
+        elif self.carrying is not None:
+            seen = obs.changes.get(self.carrying)
+            if isinstance(seen, HumanView):
+                self.carrying = None
 
     def _civilians(self) -> list[HumanView]:
         areas = self.static_map.areas

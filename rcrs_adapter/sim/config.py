@@ -197,6 +197,9 @@ def _builtin_keys() -> dict[str, Any]:
         "gis.map.refuge.default-refillCapacity": 1000,
         "fire.tank.maximum": 15000,
         # collapse (collapse.py)
+        # not RCRS: the seed of the earthquake (the gis and collapse streams); absent,
+        # the run's seed (see Scenario.earthquake_seed)
+        "collapse.seed": (None, "int"),
         "collapse.create-road-blockages": True,
         "collapse.floor-height": 7.0,
         "collapse.wall-extent.min": 0.4,

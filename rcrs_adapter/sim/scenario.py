@@ -315,11 +315,28 @@ class Scenario:
         """RCRS's ``random.seed`` (the seed used when none is given)."""
         return self.config.get_int("random.seed")
 
+    def earthquake_seed(self, seed: int | None = None) -> int:
+        """The seed of the earthquake (the ``gis`` and ``collapse`` streams) of a run
+        with ``seed`` (None: ``random.seed``): the config's ``collapse.seed`` when it
+        is set, so runs can vary everything else on the same earthquake; else the
+        run's seed.
+
+        >>> from tests.conftest import RCRS_MAPS
+        >>> s = load_scenario(RCRS_MAPS / "test")
+        >>> s.earthquake_seed(5), s.with_overrides({"collapse.seed": 7}).earthquake_seed(5)
+        (5, 7)
+        """
+        fixed = self.config.get_int("collapse.seed", None)
+        if fixed is not None:
+            return int(fixed)
+        return self.default_seed if seed is None else int(seed)
+
     def build_world(self, seed: int | None = None, *, rng: np.random.Generator | None = None) -> World:
-        """A fresh world at t = 0: the GIS step with ``random_stream(seed, "gis")``
-        (or ``rng``), the scenario's special buildings and humans."""
+        """A fresh world at t = 0: the GIS step with ``random_stream(s, "gis")`` for
+        ``s = earthquake_seed(seed)`` (or ``rng``), the scenario's special buildings
+        and humans."""
         if rng is None:
-            rng = random_stream(self.default_seed if seed is None else seed, "gis")
+            rng = random_stream(self.earthquake_seed(seed), "gis")
         areas = {area_id: _copy_area(area) for area_id, area in self._areas.items()}
         place_buildings(areas, self.config, rng)
         placements = self.placements

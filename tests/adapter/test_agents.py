@@ -122,3 +122,16 @@ def test_noise_and_foreign_messages_are_ignored():
     pf = PoliceForce(100, SMAP, 0)
     pf.act(obs(3, me(100, "police", 1, 5000, 4000), heard=[heard(101, b""), heard(900, b"help"), heard(101, b"\x54\x01\x02")]))
     assert pf.candidates() == []
+
+
+def test_ambulance_trusts_the_civilians_position_not_an_unrefused_load():
+    """A real server refuses a Load silently: the AT carries only what rides in it."""
+    at = AmbulanceTeam(101, SMAP, 0)
+    civ = HumanView(900, "civilian", 10, 30000, 14000, 8000, 50, 0)
+    assert at.act(obs(4, me(101, "ambulance", 10, 30000, 12000), civ))[0] == Load(900)
+    # no rejection reported, but the civilian is still in the building: load again
+    assert at.act(obs(5, me(101, "ambulance", 10, 30000, 12000), civ))[0] == Load(900)
+    assert at.carrying is None
+    carried = HumanView(900, "civilian", 101, 30000, 12000, 8000, 50, 0)
+    cmds = at.act(obs(6, me(101, "ambulance", 10, 30000, 12000), carried))
+    assert at.carrying == 900 and isinstance(cmds[0], Move) and cmds[0].path[-1] == 20

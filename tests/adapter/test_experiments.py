@@ -118,3 +118,57 @@ def test_modeled_team_is_deterministic_and_its_log_carries_pf_traces(tmp_path):
     record = next(r for t in traced for r in t.values() if r.get("chosen"))
     assert {"candidates", "rated", "chosen", "action"} <= set(record)
     assert {"blockade", "sources", "quality", "duration", "cost"} <= set(record["candidates"][0])
+
+
+def _pf_qualities(tmp_path, name, overrides):
+    from rcrs_adapter.sim.agents import resolve_agents
+    from rcrs_adapter.sim.env import RescueEnv
+
+    log = tmp_path / f"{name}.jsonl"
+    env = RescueEnv(SCEN / "score-2", agents=resolve_agents("modeled"), cycles=12, log=log,
+                    config_overrides=overrides)
+    env.run(seed=5)
+    assert env.static_map.config.get("modeled.pf.baseline_quality") == \
+        (overrides or {}).get("modeled.pf.baseline_quality", "10.0")
+    cycles = [json.loads(line) for line in log.read_text().splitlines() if '"type":"cycle"' in line]
+    return [c["quality"] for line in cycles for rec in line.get("traces", {}).values()
+            for c in rec.get("candidates", [])]
+
+
+def test_modeled_override_reaches_the_agents(tmp_path):
+    """``--set modeled.*`` is no longer silently ignored: the PF's trace shows it."""
+    base = _pf_qualities(tmp_path, "base", None)
+    doubled = _pf_qualities(tmp_path, "doubled", {"modeled.pf.baseline_quality": "20.0"})
+    assert base and min(base) >= 10.0
+    assert doubled[: len(base)] != base
+    assert min(doubled) >= 20.0
+
+
+def test_experiment_figure_is_the_plot_tools_with_the_papers_ticks():
+    from rcrs_adapter.experiments import PAPER_SCORES, figure
+
+    rows = [{"scenario": name, "agents": agents, "replicate": rep, "configuration": "",
+             "score_paper": 3.0 + rep + (agents == "modeled")}
+            for name in PAPER_SCORES for agents in ("default", "modeled") for rep in (OWN_SEED, 0, 1)]
+    ax = figure({"experiment": "scores", "seeds": 2}, rows).axes[0]
+    ticks = sorted(round(float(line.get_ydata()[0]), 3) for line in ax.get_lines() if line.get_gid() == "reference")
+    assert ticks == sorted(v for pair in PAPER_SCORES.values() for v in pair)
+    # one bar per configuration and team, at the mean of the replicates (own seed left out)
+    heights = sorted(round(p.get_height(), 3) for p in ax.patches)
+    assert heights == [3.5] * 4 + [4.5] * 4
+    assert [t.get_text() for t in ax.get_xticklabels()] == list(PAPER_SCORES)
+
+
+def test_fixed_earthquake_runs_hold_the_scenarios_own_earthquake():
+    from rcrs_adapter.sim.scenario import load_scenario
+
+    runs = experiment_runs("scores", seeds=3, fixed_earthquake=True)
+    assert len(runs) == 4 * 2 * (3 + 1)
+    for name in ("score-1", "score-3"):
+        own = load_scenario(SCEN / name).default_seed
+        mine = [r for r in runs if r.scenario_name == name]
+        assert {dict(r.overrides)["collapse.seed"] for r in mine} == {str(own)}
+        assert len({r.run_seed for r in mine}) == 3 + 1  # the rest still varies by replicate
+        scenario = load_scenario(SCEN / name, overrides=dict(mine[0].overrides))
+        assert {scenario.earthquake_seed(r.run_seed) for r in mine} == {own}
+    assert all(not r.overrides for r in experiment_runs("scores", seeds=2))
