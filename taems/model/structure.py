@@ -360,19 +360,15 @@ class TaskStructure:
     @cached_property
     def _children(self) -> dict[str, tuple[str, ...]]:
         """Children by parent: a task's ``subtasks`` plus nodes naming it as a supertask."""
-        kids: dict[str, list[str]] = {}
+        # dicts as ordered sets: linear in the size of the structure
+        kids: dict[str, dict[str, None]] = {}
         for f in self.forms:
             if isinstance(f, Task):
-                lst = kids.setdefault(f.label, [])
-                for c in f.subtasks:
-                    if c not in lst:
-                        lst.append(c)
+                kids.setdefault(f.label, {}).update(dict.fromkeys(f.subtasks))
         for f in self.forms:
             if isinstance(f, (Task, Method)):
                 for p in f.supertasks:
-                    lst = kids.setdefault(p, [])
-                    if f.label not in lst:
-                        lst.append(f.label)
+                    kids.setdefault(p, {})[f.label] = None
         return {k: tuple(v) for k, v in kids.items()}
 
     @cached_property
