@@ -64,7 +64,7 @@ def scenario_info(scenario, seed: int | None = None) -> dict[str, Any]:
             kind: sum(1 for h in world.agents() if h.kind == kind) for kind in ("police", "ambulance", "fire")
         },
     }
-    result = collapse(world, random_stream(seed, "collapse"))
+    result = collapse(world, random_stream(scenario.earthquake_seed(seed), "collapse"))
     buried = sum(1 for human_id in result.buried if world.humans[human_id].kind == "civilian")
     return {
         **counts,

@@ -33,3 +33,14 @@ def test_fixed_collapse_seed_holds_the_earthquake_and_varies_the_rest():
     # collapse.seed equal to the run's seed is the run without the key
     assert _after_collapse(7) == _after_collapse(7, {"collapse.seed": "7"})
     assert _after_collapse(7)[0] == fixed_1
+
+
+def test_rcrs_info_follows_the_fixed_earthquake():
+    from rcrs_adapter.cli.info import scenario_info
+    from rcrs_adapter.sim.scenario import load_scenario
+
+    fixed = load_scenario(RCRS_MAPS / "test", overrides={"collapse.seed": 7})
+    free = load_scenario(RCRS_MAPS / "test")
+    # with collapse.seed set, the run's seed no longer changes the earthquake
+    assert scenario_info(fixed, seed=1) == scenario_info(fixed, seed=2) == scenario_info(free, seed=7)
+    assert scenario_info(free, seed=1) != scenario_info(free, seed=2)
