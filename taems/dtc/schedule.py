@@ -7,6 +7,15 @@ first, facilitators before their targets and hindered methods before their
 hinderers where possible, earliest start times respected (earliest deadline first
 among methods that could start), criteria breaking ties. Methods that cannot earn
 quality (an enabler outside the set, a deadline no outcome can meet) are dropped.
+
+The kept plan then passes :func:`taems.testing.schedule_problems` on its expected
+times (rules ``window``, ``enables``, ``disables``): a method whose expected start
+plus shortest duration is past its deadline, that is expected to start after its
+disabler is active, or before its enabler is active plus the delay's mean, is
+dropped (and the plan re-evaluated) unless another evaluated order breaks no rule
+and does better. The engine itself is exact per outcome (a target waits for its
+enabler's finish plus the drawn delay; a disabled method is skipped), so a method
+dropped this way may have earned in some outcomes: the checks judge expectations.
 Where order can matter and the alternative has at most ``exhaustive_orders`` orders,
 all of them are evaluated; otherwise a few priority rules and a local search over
 moves of one method are tried, each evaluated exactly. The best by (higher E[Q],
@@ -476,7 +485,73 @@ def order(
         if ev.key <= best.key:
             best = ev
             dropped.extend(weak)
-    return best, tuple(sorted(dropped))
+    repaired, gone = _repair(problem, best, enum_limit=enum_limit, cache=cache)
+    if gone:
+        # before giving methods up, another evaluated order that breaks no rule may do
+        # better (a disabled method run before its disabler keeps its quality)
+        for ev in sorted(evals, key=lambda e: e.key)[:_CLEAN_TRIES]:
+            if ev.key >= repaired.key:
+                break
+            ev = refine(problem, ev, cache=cache)
+            if ev.key < repaired.key and not _broken(problem, ev):
+                return ev, tuple(sorted(prep.dropped))
+    dropped.extend(gone)
+    return repaired, tuple(sorted(dropped))
+
+
+#: Rules of :func:`taems.testing.schedule_problems` that :func:`_repair` fixes by dropping.
+_REPAIRED = ("window", "disables", "enables")
+#: Evaluated orders tried, best first, for one that breaks no rule before dropping methods.
+_CLEAN_TRIES = 20
+
+
+def _timed_rows(problem: Problem, ev: Evaluation) -> tuple[tuple[str, ...], tuple, tuple, tuple]:
+    ms = [k for seq in ev.plan for k in seq]
+    ms.sort(key=lambda k: (ev.start[k], problem.methods[k].agent, problem.methods[k].label))
+    return (
+        tuple(problem.methods[k].label for k in ms),
+        tuple(problem.agent_names[problem.methods[k].agent] for k in ms),
+        tuple(float(ev.start[k]) for k in ms),
+        tuple(float(ev.finish[k]) for k in ms),
+    )
+
+
+def _broken(problem: Problem, ev: Evaluation) -> set[int]:
+    """Methods of ``ev``'s plan that :func:`taems.testing.schedule_problems` finds
+    against their windows or NLEs (rules :data:`_REPAIRED`), as indexes."""
+    from taems.testing import schedule_problems  # the checker and the scheduler agree by construction
+
+    index = {m.label: k for k, m in enumerate(problem.methods)}
+    row = _Rows(*_timed_rows(problem, ev))
+    return {index[p.method] for p in schedule_problems(problem.structure, row)
+            if p.rule in _REPAIRED and p.method in index}
+
+
+def _repair(problem: Problem, ev: Evaluation, *, enum_limit: int, cache: dict) -> tuple[Evaluation, list[int]]:
+    """Drop the methods the plan runs against their windows or NLEs, as
+    :func:`taems.testing.schedule_problems` judges them on expected times: one that
+    cannot make its deadline (it earns nothing), one started after its disabler is
+    active, one started before its enabler is active plus the delay's mean. Repeats
+    on the re-evaluated plan until none is left."""
+    if not any(m.gates or m.deadline < np.inf for m in problem.methods):
+        return ev, []
+    gone: list[int] = []
+    for _ in range(len(problem.methods) + 1):
+        bad = _broken(problem, ev)
+        if not bad:
+            break
+        gone.extend(sorted(bad))
+        plan = tuple(tuple(k for k in seq if k not in bad) for seq in ev.plan)
+        ev = refine(problem, evaluate(problem, plan, enum_limit=enum_limit, cache=cache), cache=cache)
+    return ev, gone
+
+
+@dataclass(frozen=True)
+class _Rows:
+    methods: tuple[str, ...]
+    agents: tuple
+    start: tuple
+    finish: tuple
 
 
 def refine(problem: Problem, ev: Evaluation, *, cache: dict | None = None) -> Evaluation:

@@ -148,12 +148,6 @@ def test_moving_a_method_onto_another_of_its_agent_is_caught(data: st.DataObject
     assert "one-at-a-time" in rules(s, moved)
 
 
-@pytest.mark.xfail(
-    strict=False,
-    reason="taems.dtc (being written) keeps a method that cannot meet its deadline: under "
-    "T0 (q_max, deadline 1) with M0 and M1 both of duration 1 on one agent it runs M1 from 1 to 2 "
-    "instead of dropping it",
-)
 # no shrinking: while the scheduler fails, shrinking the expected failure costs half a minute
 @settings(max_examples=60, deadline=None, database=None, phases=[Phase.generate],
           suppress_health_check=[HealthCheck.too_slow])
