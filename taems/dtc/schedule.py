@@ -13,7 +13,9 @@ times (rules ``window``, ``enables``, ``disables``): a method whose expected sta
 plus shortest duration is past its deadline, that is expected to start after its
 disabler is active, or before its enabler is active plus the delay's mean, is
 dropped (and the plan re-evaluated) unless another evaluated order breaks no rule
-and does better. The engine itself is exact per outcome (a target waits for its
+and does better. One exception: the window rule takes an outcome's shortest
+duration, but a facilitated method can be shorter (``duration_power``), so a
+facilitated method that still earns is kept though the rule flags it. The engine itself is exact per outcome (a target waits for its
 enabler's finish plus the drawn delay; a disabled method is skipped), so a method
 dropped this way may have earned in some outcomes: the checks judge expectations.
 Where order can matter and the alternative has at most ``exhaustive_orders`` orders,
@@ -523,8 +525,18 @@ def _broken(problem: Problem, ev: Evaluation) -> set[int]:
 
     index = {m.label: k for k, m in enumerate(problem.methods)}
     row = _Rows(*_timed_rows(problem, ev))
-    return {index[p.method] for p in schedule_problems(problem.structure, row)
-            if p.rule in _REPAIRED and p.method in index}
+    out = set()
+    for p in schedule_problems(problem.structure, row):
+        if p.rule not in _REPAIRED or p.method not in index:
+            continue
+        k = index[p.method]
+        # the window rule takes the outcomes' shortest duration; a facilitated method
+        # can be shorter and still earn by its deadline: kept while it earns
+        if p.rule == "window" and ev.method_quality[k] > 1e-12 and any(
+                e.kind == "facilitates" for e in problem.methods[k].effects):
+            continue
+        out.add(k)
+    return out
 
 
 def _repair(problem: Problem, ev: Evaluation, *, enum_limit: int, cache: dict) -> tuple[Evaluation, list[int]]:

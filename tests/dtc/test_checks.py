@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, Phase, given, settings
 
 import taems
 from taems.dtc import schedule
-from taems.model import NLE, Method, Outcome, Task, TaskStructure
+from taems.model import NLE, Distribution, Method, Outcome, Task, TaskStructure
 from taems.strategies import task_structures
 from taems.testing import check_schedule, schedule_problems
 
@@ -199,11 +199,30 @@ def test_an_enabled_method_never_starts_before_its_enabler_plus_delay() -> None:
 
 @settings(max_examples=40, deadline=None, database=None, phases=[Phase.generate],
           suppress_health_check=[HealthCheck.too_slow])
-@given(task_structures(max_methods=5))
+@given(task_structures(max_methods=5, nle_kinds=("enables", "disables", "hinders")))
 def test_schedules_of_generated_structures_pass_the_checks(s: TaskStructure) -> None:
+    # without facilitates: the window rule ignores how a facilitation shortens a method
+    # (see test_a_facilitated_method_that_earns_by_its_deadline_is_kept)
     try:
         found = schedule(s)
     except taems.NoFeasibleSchedule:
         return
     for sched in found:
         check_schedule(s, sched)
+
+
+def test_a_facilitated_method_that_earns_by_its_deadline_is_kept() -> None:
+    # M1 takes 4, 2 when M0 (done at 1) facilitates it fully; the window rule's shortest
+    # duration (4) ignores the facilitation, but M1 finishes at 3, by its deadline 3
+    s = TaskStructure(forms=(
+        Task("T0", qaf="q_sum", subtasks=("M0", "M1")),
+        _m("M0", "T0"),
+        Method("M1", agent="A", supertasks=("T0",), deadline=3,
+               outcomes=(Outcome.certain(quality=5, duration=4),)),
+        NLE("facilitates", "F", "M0", "M1", quality_power=Distribution.point(0),
+            duration_power=Distribution.point(0.5)),
+    ))
+    (best, *_) = schedule(s)
+    assert best.methods == ("M0", "M1") and best.dropped == ()
+    assert best.finish[1] == 3 and best.expected_quality == 10
+    assert [p.rule for p in schedule_problems(s, best)] == ["window"]
