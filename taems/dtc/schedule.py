@@ -13,9 +13,11 @@ times (rules ``window``, ``enables``, ``disables``): a method whose expected sta
 plus shortest duration is past its deadline, that is expected to start after its
 disabler is active, or before its enabler is active plus the delay's mean, is
 dropped (and the plan re-evaluated) unless another evaluated order breaks no rule
-and does better. One exception: the window rule takes an outcome's shortest
-duration, but a facilitated method can be shorter (``duration_power``), so a
-facilitated method that still earns is kept though the rule flags it. The engine itself is exact per outcome (a target waits for its
+and does better. One exception: a method the window rule flags that still earns
+(expected quality above 0) is kept. It makes its deadline in some outcomes: it
+starts earlier than its expected start in them, or a facilitation shortens it
+(``duration_power``, which the rule's shortest duration ignores). Nor is a plan
+that earns repaired into one that earns nothing: it is kept as it is. The engine itself is exact per outcome (a target waits for its
 enabler's finish plus the drawn delay; a disabled method is skipped), so a method
 dropped this way may have earned in some outcomes: the checks judge expectations.
 Where order can matter and the alternative has at most ``exhaustive_orders`` orders,
@@ -501,8 +503,6 @@ def order(
     return repaired, tuple(sorted(dropped))
 
 
-#: Rules of :func:`taems.testing.schedule_problems` that :func:`_repair` fixes by dropping.
-_REPAIRED = ("window", "disables", "enables")
 #: Evaluated orders tried, best first, for one that breaks no rule before dropping methods.
 _CLEAN_TRIES = 20
 
@@ -518,22 +518,22 @@ def _timed_rows(problem: Problem, ev: Evaluation) -> tuple[tuple[str, ...], tupl
     )
 
 
-def _broken(problem: Problem, ev: Evaluation) -> set[int]:
+def _broken(problem: Problem, ev: Evaluation, rules: tuple[str, ...] = ("window", "disables", "enables")) -> set[int]:
     """Methods of ``ev``'s plan that :func:`taems.testing.schedule_problems` finds
-    against their windows or NLEs (rules :data:`_REPAIRED`), as indexes."""
+    against ``rules`` (window, disables, enables), as indexes."""
     from taems.testing import schedule_problems  # the checker and the scheduler agree by construction
 
     index = {m.label: k for k, m in enumerate(problem.methods)}
     row = _Rows(*_timed_rows(problem, ev))
     out = set()
     for p in schedule_problems(problem.structure, row):
-        if p.rule not in _REPAIRED or p.method not in index:
+        if p.rule not in rules or p.method not in index:
             continue
         k = index[p.method]
-        # the window rule takes the outcomes' shortest duration; a facilitated method
-        # can be shorter and still earn by its deadline: kept while it earns
-        if p.rule == "window" and ev.method_quality[k] > 1e-12 and any(
-                e.kind == "facilitates" for e in problem.methods[k].effects):
+        # the window rule judges the expected start and the outcomes' shortest duration;
+        # a method that still earns makes its deadline in some outcomes (it starts
+        # earlier in them, or a facilitation shortens it): kept
+        if p.rule == "window" and ev.method_quality[k] > 1e-12:
             continue
         out.add(k)
     return out
@@ -548,6 +548,7 @@ def _repair(problem: Problem, ev: Evaluation, *, enum_limit: int, cache: dict) -
     if not any(m.gates or m.deadline < np.inf for m in problem.methods):
         return ev, []
     gone: list[int] = []
+    first = ev
     for _ in range(len(problem.methods) + 1):
         bad = _broken(problem, ev)
         if not bad:
@@ -555,6 +556,16 @@ def _repair(problem: Problem, ev: Evaluation, *, enum_limit: int, cache: dict) -
         gone.extend(sorted(bad))
         plan = tuple(tuple(k for k in seq if k not in bad) for seq in ev.plan)
         ev = refine(problem, evaluate(problem, plan, enum_limit=enum_limit, cache=cache), cache=cache)
+    if ev.expected_quality <= 0 < first.expected_quality:
+        # a plan that earns in some outcomes is not given up for the checks: only the
+        # methods it runs past their deadlines for nothing go
+        late = sorted(k for k in _broken(problem, first, rules=("window",)) if first.method_quality[k] <= 1e-12)
+        if late:
+            plan = tuple(tuple(k for k in seq if k not in late) for seq in first.plan)
+            cut = refine(problem, evaluate(problem, plan, enum_limit=enum_limit, cache=cache), cache=cache)
+            if cut.expected_quality >= first.expected_quality - 1e-9 * max(1.0, first.expected_quality):
+                return cut, late
+        return first, []
     return ev, gone
 
 

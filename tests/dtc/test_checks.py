@@ -49,8 +49,8 @@ def test_a_disabled_method_runs_before_its_disabler() -> None:
 
 
 # shrunk by Hypothesis: M0 enables M3 (delay 2) and disables it (delay 1 or 2), so M3
-# is disabled in most outcomes; it was kept, its expected start after its disabler is active
-# (it ran only in outcomes where it started first: see the taems.dtc.schedule module docs)
+# is disabled in most outcomes; its expected start is after its disabler is active
+# (it runs only in outcomes where it starts first: see the taems.dtc.schedule module docs)
 DISABLED_AND_ENABLED = """
 (spec_agent
   (label A0)
@@ -156,15 +156,14 @@ DISABLED_AND_ENABLED = """
 """
 
 
-def test_a_method_expected_to_start_after_its_disabler_is_dropped() -> None:
+def test_a_plan_is_not_repaired_into_one_that_earns_nothing() -> None:
+    # q_min: without M3 the root earns nothing, so the plan is kept; M3 runs (and the
+    # root earns) only in the outcomes where it starts before M0 disables it, which the
+    # checks, judging expected times, cannot see
     s = taems.loads(DISABLED_AND_ENABLED)
-    try:
-        found = schedule(s)
-    except taems.NoFeasibleSchedule:  # q_min: without M3 the root earns nothing
-        found = []
-    for x in found:
-        check_schedule(s, x)
-        assert "M3" not in x.methods
+    found = schedule(s)
+    assert found and found[0].expected_quality > 0
+    assert {(p.rule, p.method) for p in schedule_problems(s, found[0])} <= {("disables", "M3"), ("enables", "M3")}
 
 
 # shrunk by Hypothesis: M0 (duration 1 or 2, deadline 1) enables M1 after a delay of 1;
@@ -199,16 +198,18 @@ def test_an_enabled_method_never_starts_before_its_enabler_plus_delay() -> None:
 
 @settings(max_examples=40, deadline=None, database=None, phases=[Phase.generate],
           suppress_health_check=[HealthCheck.too_slow])
-@given(task_structures(max_methods=5, nle_kinds=("enables", "disables", "hinders")))
-def test_schedules_of_generated_structures_pass_the_checks(s: TaskStructure) -> None:
-    # without facilitates: the window rule ignores how a facilitation shortens a method
-    # (see test_a_facilitated_method_that_earns_by_its_deadline_is_kept)
+@given(task_structures(max_methods=5))
+def test_schedules_of_generated_structures_keep_the_structural_rules(s: TaskStructure) -> None:
+    # shape, agent, one-at-a-time and qaf always hold; window, enables and disables may
+    # still be flagged where dropping the method would cost expected quality (see the
+    # taems.dtc.schedule module docs)
     try:
         found = schedule(s)
     except taems.NoFeasibleSchedule:
         return
     for sched in found:
-        check_schedule(s, sched)
+        for p in schedule_problems(s, sched):
+            assert p.rule in ("window", "enables", "disables"), str(p)
 
 
 def test_a_facilitated_method_that_earns_by_its_deadline_is_kept() -> None:

@@ -150,8 +150,9 @@ def test_moving_a_method_onto_another_of_its_agent_is_caught(data: st.DataObject
 
 @pytest.mark.xfail(
     strict=False,
-    reason="taems.dtc keeps a facilitated method that earns by its deadline although its "
-    "start plus its outcomes' shortest duration is past it (the window rule ignores duration_power)",
+    reason="taems.dtc keeps a method that earns by its deadline in some outcomes although its "
+    "expected start plus its shortest duration is past it (the window rule judges expectations "
+    "and ignores duration_power)",
 )
 # no shrinking: while the scheduler fails, shrinking the expected failure costs half a minute
 @settings(max_examples=60, deadline=None, database=None, phases=[Phase.generate],
