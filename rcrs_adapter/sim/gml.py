@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from os import PathLike
 from pathlib import Path
 
-from rcrs_adapter.sim.errors import MapError
+from rcrs_adapter.sim.errors import MapError, SimError
 from rcrs_adapter.sim.world import Area, Edge
 
 __all__ = [
@@ -204,25 +204,36 @@ def _area_centroid(points: list[tuple[float, float]]) -> tuple[float, float, flo
 
 
 # --- reading ----------------------------------------------------------------------------
-def read_gml(path: str | PathLike[str]) -> GmlMap:
-    """Read and check a ``map.gml``."""
-    path = Path(path)
+def read_bytes(path: Path, error: type[SimError], what: str) -> bytes:
+    """The bytes of ``path``, or ``error`` saying why ``what`` cannot be read."""
     try:
-        data = path.read_bytes()
+        return path.read_bytes()
     except OSError as err:
-        raise MapError(f"cannot read map: {err.strerror or err}", file=path) from None
-    return parse_gml(data, source=str(path))
+        raise error(f"cannot read {what}: {err.strerror or err}", file=path) from None
 
 
-def parse_gml(data: bytes | str, *, source: str = "<map.gml>") -> GmlMap:
-    """Parse and check ``map.gml`` text."""
+def xml_root(data: bytes | str, *, source: str, error: type[SimError], tag: str, expected: str) -> ET.Element:
+    """The root element of XML ``data``; ``error`` names the line and column of
+    malformed XML, or a root other than ``tag`` (``expected`` is its readable name)."""
     try:
         root = ET.fromstring(data)
     except ET.ParseError as err:
         line, col = err.position
-        raise MapError(f"line {line}, column {col}: malformed XML ({_xml_reason(err)})", file=source) from None
-    if root.tag != f"{{{_RCR}}}map":
-        raise MapError(f"root element is {_pretty(root.tag)}, expected rcr:map ({_RCR})", file=source)
+        raise error(f"line {line}, column {col}: malformed XML ({_xml_reason(err)})", file=source) from None
+    if root.tag != tag:
+        raise error(f"root element is {_pretty(root.tag)}, expected {expected}", file=source)
+    return root
+
+
+def read_gml(path: str | PathLike[str]) -> GmlMap:
+    """Read and check a ``map.gml``."""
+    path = Path(path)
+    return parse_gml(read_bytes(path, MapError, "map"), source=str(path))
+
+
+def parse_gml(data: bytes | str, *, source: str = "<map.gml>") -> GmlMap:
+    """Parse and check ``map.gml`` text."""
+    root = xml_root(data, source=source, error=MapError, tag=f"{{{_RCR}}}map", expected=f"rcr:map ({_RCR})")
 
     nodes: dict[int, tuple[float, float]] = {}
     for element in root.iterfind(f"{{{_RCR}}}nodelist/{{{_GML}}}Node"):

@@ -35,7 +35,7 @@ import numpy as np
 
 from rcrs_adapter.sim.config import Config, default_config, load_config
 from rcrs_adapter.sim.errors import ScenarioError
-from rcrs_adapter.sim.gml import GmlMap, read_gml
+from rcrs_adapter.sim.gml import GmlMap, read_bytes, read_gml, xml_root
 from rcrs_adapter.sim.world import Area, Human, World
 
 __all__ = [
@@ -162,21 +162,12 @@ _FIELD_OF = {
 # --- scenario.xml ----------------------------------------------------------------------
 def read_scenario_xml(path: str | PathLike[str]) -> Placements:
     path = Path(path)
-    try:
-        data = path.read_bytes()
-    except OSError as err:
-        raise ScenarioError(f"cannot read scenario: {err.strerror or err}", file=path) from None
-    return parse_scenario_xml(data, source=str(path))
+    return parse_scenario_xml(read_bytes(path, ScenarioError, "scenario"), source=str(path))
 
 
 def parse_scenario_xml(data: bytes | str, *, source: str = "<scenario.xml>") -> Placements:
-    try:
-        root = ET.fromstring(data)
-    except ET.ParseError as err:
-        line, col = err.position
-        raise ScenarioError(f"line {line}, column {col}: malformed XML", file=source) from None
-    if root.tag != f"{_S}scenario":
-        raise ScenarioError(f"root element is {root.tag}, expected scenario:scenario ({SCENARIO_NAMESPACE})", file=source)
+    root = xml_root(data, source=source, error=ScenarioError, tag=f"{_S}scenario",
+                    expected=f"scenario:scenario ({SCENARIO_NAMESPACE})")
     lists: dict[str, list[Any]] = {name: [] for name in _FIELD_OF.values()}
     aftershocks: list[tuple[int, float]] = []
     for element in root:

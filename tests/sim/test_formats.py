@@ -210,3 +210,15 @@ def test_cli_malformed_map_has_no_traceback(tmp_path: Path, test_map: Path) -> N
 def test_errors_are_sim_errors_and_value_errors() -> None:
     for cls in (MapError, ScenarioError):
         assert issubclass(cls, SimError) and issubclass(cls, ValueError)
+
+
+def test_map_and_scenario_share_one_xml_reader() -> None:
+    # both readers name line, column and reason of malformed XML, and a wrong root
+    from rcrs_adapter.sim.gml import parse_gml
+    from rcrs_adapter.sim.scenario import parse_scenario_xml
+
+    for parse, error in ((parse_gml, MapError), (parse_scenario_xml, ScenarioError)):
+        with pytest.raises(error, match=r"line 1, column \d+: malformed XML \(\w"):
+            parse("<a><b></a>")
+        with pytest.raises(error, match="root element is other, expected"):
+            parse("<other/>")
