@@ -23,7 +23,6 @@ import concurrent.futures as cf
 import csv
 import math
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 

@@ -28,7 +28,7 @@ import math
 from collections.abc import Sequence
 
 from rcrs_adapter.modeled import protocol
-from rcrs_adapter.modeled.base import AGENT_RADIUS_MM, ModeledAgent, edge_between
+from rcrs_adapter.modeled.base import AGENT_RADIUS_MM, ModeledAgent
 from rcrs_adapter.modeled.template import Candidate, PFTemplate
 from rcrs_adapter.sim.api import BlockadeView, Clear, ClearArea, Command, EntityId, Move, Rest, StaticMap
 

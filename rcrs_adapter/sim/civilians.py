@@ -25,7 +25,7 @@ import numpy as np
 
 from rcrs_adapter.sim.api import Command, EntityId, Move, Rest, Speak
 from rcrs_adapter.sim.index import MapIndex
-from rcrs_adapter.sim.kernel import cfg_float, cfg_int
+from rcrs_adapter.sim.kernel import config_field, params_from_config
 from rcrs_adapter.sim.world import Human, World
 
 __all__ = ["HELP", "OUCH", "CivilianParams", "civilian_commands"]
@@ -38,20 +38,16 @@ OUCH = b"Ouch"
 
 @dataclass(frozen=True)
 class CivilianParams:
-    help_probability: float = 0.1
-    ouch_probability: float = 0.1
-    conscious_threshold: int = 2500
+    help_probability: float = config_field("civilian.help.probability", 0.1)
+    ouch_probability: float = config_field("civilian.ouch.probability", 0.1)
+    conscious_threshold: int = config_field("civilian.conscious.threshold", 2500)
 
     @classmethod
     def from_config(cls, config: Mapping[str, Any]) -> CivilianParams:
         """>>> CivilianParams.from_config({}).conscious_threshold
         2500
         """
-        return cls(
-            help_probability=cfg_float(config, "civilian.help.probability", 0.1),
-            ouch_probability=cfg_float(config, "civilian.ouch.probability", 0.1),
-            conscious_threshold=cfg_int(config, "civilian.conscious.threshold", 2500),
-        )
+        return params_from_config(cls, config)
 
 
 def civilian_commands(world: World, index: MapIndex, params: CivilianParams,

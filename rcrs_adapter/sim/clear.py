@@ -32,7 +32,7 @@ from shapely.geometry import Polygon
 
 from rcrs_adapter.sim.api import Clear, ClearArea, EntityId, Rejected
 from rcrs_adapter.sim.index import MapIndex
-from rcrs_adapter.sim.kernel import cfg_float
+from rcrs_adapter.sim.kernel import config_field, params_from_config
 from rcrs_adapter.sim.world import Blockade, World, repair_cost_of
 
 __all__ = ["ClearParams", "ClearOutcome", "apply_clears", "apply_clear_areas", "clear_rectangle"]
@@ -46,20 +46,16 @@ _CLOSE_ENOUGH_M2 = 0.05
 
 @dataclass(frozen=True)
 class ClearParams:
-    rate_m2: float = 15.0
-    distance_mm: float = 10000.0
-    rad_mm: float = 2000.0
+    rate_m2: float = config_field("clear.repair.rate", 15.0)
+    distance_mm: float = config_field("clear.repair.distance", 10000.0)
+    rad_mm: float = config_field("clear.repair.rad", 2000.0)
 
     @classmethod
     def from_config(cls, config: Mapping[str, Any]) -> ClearParams:
         """>>> ClearParams.from_config({"clear.repair.rate": "20"}).rate_m2
         20.0
         """
-        return cls(
-            rate_m2=cfg_float(config, "clear.repair.rate", 15),
-            distance_mm=cfg_float(config, "clear.repair.distance", 10000),
-            rad_mm=cfg_float(config, "clear.repair.rad", 2000),
-        )
+        return params_from_config(cls, config)
 
 
 @dataclass

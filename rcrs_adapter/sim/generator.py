@@ -242,7 +242,7 @@ def generate_city(
     entrance_faces: dict[int, int] = {}
     for j in range(rows):
         for i in range(cols):
-            x0, x1 = xs[i] + half, xs[i + 1] - half
+            x0 = xs[i] + half
             y0, y1 = ys[j] + half, ys[j + 1] - half
             lot_x0, lot_y0, lot_y1 = x0 + setback_m, y0 + setback_m, y1 - setback_m
             full_columns = 2 * columns - buildings_per_block

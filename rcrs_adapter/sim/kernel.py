@@ -17,7 +17,7 @@ back to its sender in the next observation's ``rejected`` with a reason.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, fields
 from typing import Any
 
 from rcrs_adapter.sim.api import ACTION_TYPES, Command, Rejected, Speak, Subscribe
@@ -27,6 +27,8 @@ __all__ = [
     "cfg_float",
     "cfg_int",
     "cfg_str",
+    "config_field",
+    "params_from_config",
     "FilteredCommands",
     "filter_commands",
     "is_command",
@@ -34,6 +36,33 @@ __all__ = [
 
 _TRUE = {"true", "yes", "1", "on"}
 _FALSE = {"false", "no", "0", "off", ""}
+
+
+def config_field(key: str, default: Any) -> Any:
+    """A dataclass field read from config ``key``, ``default`` when it is absent:
+    the one place a physics parameter's key and default are written."""
+    return field(default=default, metadata={"config_key": key})
+
+
+def params_from_config(cls: type, config: Mapping[str, Any]) -> Any:
+    """An instance of the parameter dataclass ``cls`` whose fields are
+    :func:`config_field`\ s, each converted to its default's type.
+
+    >>> from dataclasses import dataclass
+    >>> @dataclass(frozen=True)
+    ... class P:
+    ...     rate: float = config_field("clear.repair.rate", 15.0)
+    ...     rays: int = config_field("perception.los.ray-count", 72)
+    >>> params_from_config(P, {"clear.repair.rate": "20 # m2"})
+    P(rate=20.0, rays=72)
+    """
+    convert = {bool: cfg_bool, int: cfg_int, float: cfg_float, str: cfg_str}
+    values = {
+        f.name: convert[type(f.default)](config, f.metadata["config_key"], f.default)
+        for f in fields(cls)
+        if "config_key" in f.metadata
+    }
+    return cls(**values)
 
 
 def cfg_str(config: Mapping[str, Any], key: str, default: str) -> str:

@@ -25,7 +25,7 @@ from collections.abc import Mapping
 from dataclasses import fields
 from typing import IO, Any
 
-from rcrs_adapter.sim.api import Command, Speak
+from rcrs_adapter.sim.api import Command
 from rcrs_adapter.sim.world import Blockade, Human, World
 
 __all__ = ["command_to_json", "human_row", "blockade_row", "BlockadeDiff", "RunLog", "dumps"]
@@ -44,6 +44,7 @@ def _num(value: float) -> float | int:
 def command_to_json(command: object) -> dict[str, Any]:
     """A command as JSON (``Speak`` data in base64).
 
+    >>> from rcrs_adapter.sim.api import Speak
     >>> command_to_json(Speak(0, b"Help"))
     {'type': 'Speak', 'channel': 0, 'data': 'SGVscA=='}
     """

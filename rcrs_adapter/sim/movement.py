@@ -42,7 +42,7 @@ import shapely
 from shapely.geometry import LineString, Polygon
 
 from rcrs_adapter.sim.api import EntityId, Move, Rejected
-from rcrs_adapter.sim.kernel import cfg_float
+from rcrs_adapter.sim.kernel import config_field, params_from_config
 from rcrs_adapter.sim.world import Area, Human, World
 
 __all__ = ["MoveParams", "FreeSpace", "MoveOutcome", "apply_moves", "draw_speeds", "is_frozen",
@@ -55,23 +55,16 @@ _TOLERANCE_MM = 50.0
 
 @dataclass(frozen=True)
 class MoveParams:
-    agent_radius_mm: float = 500.0
-    civilian_radius_mm: float = 200.0
-    agent_velocity_mean: float = 0.7  # mm/ms
-    agent_velocity_sd: float = 0.1
-    civilian_velocity_mean: float = 0.2
-    civilian_velocity_sd: float = 0.002
+    agent_radius_mm: float = config_field("traffic3.agent.radius", 500.0)
+    civilian_radius_mm: float = config_field("traffic3.civilian.radius", 200.0)
+    agent_velocity_mean: float = config_field("traffic3.agent.velocity.mean", 0.7)  # mm/ms
+    agent_velocity_sd: float = config_field("traffic3.agent.velocity.sd", 0.1)
+    civilian_velocity_mean: float = config_field("traffic3.civilian.velocity.mean", 0.2)
+    civilian_velocity_sd: float = config_field("traffic3.civilian.velocity.sd", 0.002)
 
     @classmethod
     def from_config(cls, config: Mapping[str, Any]) -> MoveParams:
-        return cls(
-            agent_radius_mm=cfg_float(config, "traffic3.agent.radius", 500),
-            civilian_radius_mm=cfg_float(config, "traffic3.civilian.radius", 200),
-            agent_velocity_mean=cfg_float(config, "traffic3.agent.velocity.mean", 0.7),
-            agent_velocity_sd=cfg_float(config, "traffic3.agent.velocity.sd", 0.1),
-            civilian_velocity_mean=cfg_float(config, "traffic3.civilian.velocity.mean", 0.2),
-            civilian_velocity_sd=cfg_float(config, "traffic3.civilian.velocity.sd", 0.002),
-        )
+        return params_from_config(cls, config)
 
     def radius(self, human: Human) -> float:
         return self.civilian_radius_mm if human.kind == "civilian" else self.agent_radius_mm

@@ -45,7 +45,7 @@ from rcrs_adapter.sim.api import (
 )
 from rcrs_adapter.sim.damage import round_half_up
 from rcrs_adapter.sim.index import MapIndex
-from rcrs_adapter.sim.kernel import cfg_int
+from rcrs_adapter.sim.kernel import config_field, params_from_config
 from rcrs_adapter.sim.world import Blockade, Human, World
 
 __all__ = ["PerceptionParams", "Perception", "round_to", "exact_view"]
@@ -72,22 +72,17 @@ def round_to(value: int, precision: int) -> int:
 
 @dataclass(frozen=True)
 class PerceptionParams:
-    max_distance_mm: float = 30000.0
-    ray_count: int = 72
-    hp_precision: int = 1000
-    damage_precision: int = 50
+    max_distance_mm: float = config_field("perception.los.max-distance", 30000.0)
+    ray_count: int = config_field("perception.los.ray-count", 72)
+    hp_precision: int = config_field("perception.los.precision.hp", 1000)
+    damage_precision: int = config_field("perception.los.precision.damage", 50)
 
     @classmethod
     def from_config(cls, config: Mapping[str, Any]) -> PerceptionParams:
         """>>> PerceptionParams.from_config({"perception.los.max-distance": "100000"}).max_distance_mm
         100000.0
         """
-        return cls(
-            max_distance_mm=float(cfg_int(config, "perception.los.max-distance", 30000)),
-            ray_count=cfg_int(config, "perception.los.ray-count", 72),
-            hp_precision=cfg_int(config, "perception.los.precision.hp", 1000),
-            damage_precision=cfg_int(config, "perception.los.precision.damage", 50),
-        )
+        return params_from_config(cls, config)
 
 
 def exact_view(human: Human, world: World) -> HumanView:

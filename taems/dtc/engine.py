@@ -34,7 +34,7 @@ from numpy.typing import NDArray
 from taems.model import qaf as qafs
 from taems.model import nle as nles
 from taems.model.distribution import Distribution
-from taems.dtc.problem import Effect, Problem
+from taems.dtc.problem import Problem
 
 __all__ = ["Scenarios", "Outcome", "execute", "execute_point", "execute_vectorised", "enumerate_scenarios", "sample_scenarios", "joint_size"]
 
