@@ -62,7 +62,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from taems.model import QAF_ALIASES, TaskStructure
-from taems.model.qaf import AND_LIKE
+from taems.model.qaf import AND_LIKE, SEQUENCE
 
 __all__ = ["Problem", "check_schedule", "schedule_problems", "activation_times", "effective_agent"]
 
@@ -70,7 +70,7 @@ __all__ = ["Problem", "check_schedule", "schedule_problems", "activation_times",
 #: :mod:`taems.model.qaf` defines), and the sequence QAFs among them;
 #: taems.strategies builds its schedules with the same sets.
 AND_LIKE_QAFS = AND_LIKE
-SEQUENCE_QAFS = frozenset({"q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"})
+SEQUENCE_QAFS = SEQUENCE
 
 
 @dataclass(frozen=True)

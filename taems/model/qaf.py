@@ -44,6 +44,7 @@ __all__ = [
     "AND_LIKE",
     "OR_LIKE",
     "ORDER_SENSITIVE",
+    "SEQUENCE",
     "canonical",
     "combination_kind",
     "accumulate",
@@ -73,6 +74,8 @@ _KNOWN = (
 AND_LIKE = frozenset({"q_min", "q_sum_all", "q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"})
 #: QAFs whose alternatives are any non-empty combination of children (SPEC sections 2 and 7).
 OR_LIKE = frozenset({"q_max", "q_sum", "q_last", "q_sync_sum"})
+#: QAFs that earn nothing unless the children ran in subtask order, one after another.
+SEQUENCE = frozenset({"q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last"})
 #: QAFs whose value depends on when the children ran, not only on their qualities.
 ORDER_SENSITIVE = frozenset({"q_last", "q_seq_min", "q_seq_max", "q_seq_sum", "q_seq_last", "q_sync_sum"})
 
