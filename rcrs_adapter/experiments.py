@@ -12,6 +12,11 @@
 Each configuration runs ``seeds`` replicates (seeds derived from scenario and
 replicate, the same for both agent sets: the two teams face the same worlds) and
 the single run with the scenario's own seed (``random.seed``), reported apart.
+By default every run of a scenario has the scenario's own earthquake
+(``collapse.seed`` = its ``random.seed``: every civilian's building collapses, as
+the scenario was built) and the replicates vary the rest (traffic, damage, voice
+loss, the civilians' and agents' seeds), the analogue of the paper's runs, which
+differ only by timing; ``fixed_earthquake=False`` varies the earthquake too.
 Runs go through :func:`rcrs_adapter.sweep.run_sweep`, so they can be spread over
 processes or a Dask cluster and an interrupted experiment resumes from
 ``rows.jsonl``.
@@ -38,6 +43,7 @@ __all__ = [
     "experiment_runs",
     "run_experiment",
     "summarise_scores",
+    "improvement",
     "summarise_robustness",
     "format_scores",
     "format_robustness",
@@ -96,11 +102,12 @@ def experiment_runs(
     cycles: int | None = None,
     agent_sets: Sequence[str] = AGENT_SETS,
     own_seed: bool = True,
-    fixed_earthquake: bool = False,
+    fixed_earthquake: bool = True,
 ) -> list[RunSpec]:
     """Every run of ``experiment`` (``robustness`` or ``scores``). With
-    ``fixed_earthquake``, every run of a scenario has its own earthquake
-    (``collapse.seed`` = its ``random.seed``) and the replicates vary the rest."""
+    ``fixed_earthquake`` (the default), every run of a scenario has its own
+    earthquake (``collapse.seed`` = its ``random.seed``) and the replicates vary the
+    rest; without it the replicate seed draws the earthquake too."""
     base = scenarios or scenarios_dir()
     if experiment == "robustness":
         names: Sequence[str] = (ROBUSTNESS_SCENARIO,)
@@ -136,7 +143,7 @@ def run_experiment(
     cycles: int | None = None,
     progress: bool = False,
     on_result: Callable[[dict[str, Any]], None] | None = None,
-    fixed_earthquake: bool = False,
+    fixed_earthquake: bool = True,
 ) -> dict[str, Any]:
     """Run (or resume) ``experiment`` and return its summary; with ``out``, write
     ``rows.jsonl``, ``table.csv`` and ``figure.png`` there. ``fixed_earthquake``:
@@ -188,7 +195,8 @@ def summarise_scores(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
             if single:
                 own[agents] = {"score_paper": single[0]["score_paper"], "seed": single[0]["seed"]}
         d, m = entry["default"]["mean"], entry["modeled"]["mean"]
-        entry["improvement"] = _round(m / d - 1) if d and m is not None else None
+        entry["improvement"], entry["improvement_note"] = improvement(d, m)
+        entry["difference"] = _round(m - d) if d is not None and m is not None else None
         entry["paired_difference"] = _paired(rows, name)
         entry["intervals_overlap"] = _overlap(entry["default"]["ci95"], entry["modeled"]["ci95"])
         entry["max_score"] = _max_score(rows, name)
@@ -198,6 +206,26 @@ def summarise_scores(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
             entry["paper"] = {"default": pd, "modeled": pm, "improvement": round(pm / pd - 1, 4)}
         configurations.append(entry)
     return {"experiment": "scores", "configurations": configurations}
+
+
+def improvement(default: float | None, modeled: float | None) -> tuple[float | None, str]:
+    """``(modeled / default - 1, note)``; the ratio is None, never inf or NaN, when
+    it is undefined, and the note says why.
+
+    >>> improvement(4.0, 5.0)
+    (0.25, 'modeled mean / default mean - 1')
+    >>> improvement(0.0, 1.7)
+    (None, 'undefined: the default mean is 0 (modeled 1.700)')
+    >>> improvement(0.0, 0.0)
+    (None, 'undefined: both means are 0')
+    """
+    if default is None or modeled is None:
+        return None, "undefined: no runs"
+    if default == 0:
+        if modeled == 0:
+            return None, "undefined: both means are 0"
+        return None, f"undefined: the default mean is 0 (modeled {modeled:.3f})"
+    return _round(modeled / default - 1), "modeled mean / default mean - 1"
 
 
 def _paired(rows: Sequence[Mapping[str, Any]], name: str) -> dict[str, Any]:
@@ -264,24 +292,37 @@ def _fmt_interval(stats: Mapping[str, Any], digits: int = 3) -> str:
     return f"{mean:.{digits}f} [{lo:.{digits}f}, {hi:.{digits}f}]"
 
 
+def _fmt_improvement(c: Mapping[str, Any]) -> str:
+    imp = c["improvement"]
+    if imp is not None:
+        return f"{imp:+.1%}"
+    return "undef.*" if c["modeled"]["mean"] is not None else "n/a"
+
+
 def format_scores(summary: Mapping[str, Any]) -> str:
+    quake = ("each scenario's own earthquake in every run" if summary.get("fixed_earthquake", True)
+             else "the earthquake varies with the seed")
     lines = [
         f"Score comparison (paper Table 2): score = civilians alive + average health; "
-        f"mean [95% interval] over {summary.get('seeds', '?')} seeds",
+        f"mean [95% interval] over {summary.get('seeds', '?')} seeds ({quake})",
         "",
         f"{'configuration':<14} {'default':>26} {'modeled':>26} {'improvement':>12} {'paper':>22} {'overlap':>8}",
     ]
     for c in summary["configurations"]:
         paper = c.get("paper")
         paper_txt = f"{paper['default']:.3f}->{paper['modeled']:.3f} ({paper['improvement']:+.0%})" if paper else ""
-        imp = c["improvement"]
         lines.append(
             f"{c['name']:<14} {_fmt_interval(c['default']):>26} {_fmt_interval(c['modeled']):>26} "
-            f"{(f'{imp:+.1%}' if imp is not None else 'n/a'):>12} {paper_txt:>22} "
+            f"{_fmt_improvement(c):>12} {paper_txt:>22} "
             f"{('yes' if c['intervals_overlap'] else 'no'):>8}"
         )
+    for c in summary["configurations"]:
+        if c["improvement"] is None:
+            lines.append(f"  * {c['name']}: improvement {c['improvement_note']}; modeled - default = "
+                         f"{c['difference'] if c['difference'] is not None else 'n/a'} (see the absolute scores "
+                         "and the paired differences)")
     lines.append("")
-    lines.append("Paired by seed (both teams face the same earthquake): modeled minus default")
+    lines.append("Paired by seed (both teams face the same world): modeled minus default")
     for c in summary["configurations"]:
         p = c["paired_difference"]
         lines.append(f"  {c['name']:<12} {_fmt_interval(p)}  better {p['better']}, equal {p['equal']}, worse {p['worse']}")

@@ -31,9 +31,13 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--format", choices=("text", "json"), default="text")
     p.add_argument("--scenarios", type=Path, metavar="DIR", help="the scenario folders (default examples/scenarios)")
     p.add_argument("--cycles", type=int, metavar="N", help="override the horizon (for quick looks)")
-    p.add_argument("--fixed-earthquake", action="store_true",
-                   help="hold each scenario's own earthquake (collapse.seed = its random.seed) across "
-                        "replicates, varying the rest (default: replicates vary everything)")
+    quake = p.add_mutually_exclusive_group()
+    quake.add_argument("--fixed-earthquake", dest="fixed_earthquake", action="store_true", default=True,
+                       help="hold each scenario's own earthquake (collapse.seed = its random.seed) across "
+                            "replicates, varying the rest (the default)")
+    quake.add_argument("--vary-earthquake", dest="fixed_earthquake", action="store_false",
+                       help="let each replicate's seed draw the earthquake too (under other seeds some "
+                            "civilians' buildings stand and they are unhurt)")
     p.set_defaults(func=run)
 
 

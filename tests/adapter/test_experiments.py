@@ -162,7 +162,7 @@ def test_experiment_figure_is_the_plot_tools_with_the_papers_ticks():
 def test_fixed_earthquake_runs_hold_the_scenarios_own_earthquake():
     from rcrs_adapter.sim.scenario import load_scenario
 
-    runs = experiment_runs("scores", seeds=3, fixed_earthquake=True)
+    runs = experiment_runs("scores", seeds=3)  # the default design
     assert len(runs) == 4 * 2 * (3 + 1)
     for name in ("score-1", "score-3"):
         own = load_scenario(SCEN / name).default_seed
@@ -171,4 +171,31 @@ def test_fixed_earthquake_runs_hold_the_scenarios_own_earthquake():
         assert len({r.run_seed for r in mine}) == 3 + 1  # the rest still varies by replicate
         scenario = load_scenario(SCEN / name, overrides=dict(mine[0].overrides))
         assert {scenario.earthquake_seed(r.run_seed) for r in mine} == {own}
-    assert all(not r.overrides for r in experiment_runs("scores", seeds=2))
+    assert all(not r.overrides for r in experiment_runs("scores", seeds=2, fixed_earthquake=False))
+
+
+def test_improvement_over_a_zero_default_is_null_with_a_note_never_inf():
+    from rcrs_adapter.experiments import format_scores, summarise_scores
+
+    rows = [{"scenario": "score-1", "agents": agents, "replicate": rep, "configuration": "collapse.seed=1",
+             "score_paper": 0.0 if agents == "default" else 1.0 + rep, "score_rsl21": 0.0, "civilians_alive": 0,
+             "civilians": 9, "seed": rep}
+            for agents in ("default", "modeled") for rep in (0, 1, 2)]
+    summary = summarise_scores(rows)
+    c = summary["configurations"][0]
+    assert c["improvement"] is None and c["difference"] == 2.0
+    assert c["improvement_note"].startswith("undefined: the default mean is 0")
+    json.dumps(summary, allow_nan=False)  # nothing inf or NaN anywhere
+    text = format_scores(summary)
+    assert "undef.*" in text and "score-1: improvement undefined" in text
+    rows[0]["score_paper"] = rows[1]["score_paper"] = rows[2]["score_paper"] = 1.0
+    assert summarise_scores(rows)["configurations"][0]["improvement"] == 1.0
+
+
+def test_cli_varies_the_earthquake_only_when_asked():
+    from rcrs_adapter.cli import build_parser
+
+    parser = build_parser()
+    assert parser.parse_args(["experiment", "scores"]).fixed_earthquake is True
+    assert parser.parse_args(["experiment", "scores", "--vary-earthquake"]).fixed_earthquake is False
+    assert parser.parse_args(["experiment", "scores", "--fixed-earthquake"]).fixed_earthquake is True
