@@ -38,9 +38,9 @@ OUCH = b"Ouch"
 
 @dataclass(frozen=True)
 class CivilianParams:
-    help_probability: float = config_field("civilian.help.probability", 0.1)
-    ouch_probability: float = config_field("civilian.ouch.probability", 0.1)
-    conscious_threshold: int = config_field("civilian.conscious.threshold", 2500)
+    help_probability: float = config_field("civilian.help.probability")
+    ouch_probability: float = config_field("civilian.ouch.probability")
+    conscious_threshold: int = config_field("civilian.conscious.threshold")
 
     @classmethod
     def from_config(cls, config: Mapping[str, Any]) -> CivilianParams:

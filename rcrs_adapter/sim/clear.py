@@ -46,9 +46,9 @@ _CLOSE_ENOUGH_M2 = 0.05
 
 @dataclass(frozen=True)
 class ClearParams:
-    rate_m2: float = config_field("clear.repair.rate", 15.0)
-    distance_mm: float = config_field("clear.repair.distance", 10000.0)
-    rad_mm: float = config_field("clear.repair.rad", 2000.0)
+    rate_m2: float = config_field("clear.repair.rate")
+    distance_mm: float = config_field("clear.repair.distance")
+    rad_mm: float = config_field("clear.repair.rad")
 
     @classmethod
     def from_config(cls, config: Mapping[str, Any]) -> ClearParams:

@@ -38,6 +38,7 @@ import numpy as np
 
 from rcrs_adapter.sim.api import EntityId, Heard, Rejected, Speak, Subscribe
 from rcrs_adapter.sim.kernel import cfg_bool, cfg_float, cfg_int, cfg_str
+from rcrs_adapter.sim.kernel import registered_default as _default
 
 __all__ = [
     "Channel",
@@ -49,6 +50,9 @@ __all__ = [
     "apply_subscriptions",
     "deliver",
 ]
+
+#: a channel's keys in the registry: the defaults of a channel the files leave out
+_ANY = "comms.channels.{n}."
 
 _NOISE = ("input.failure", "input.dropout", "output.failure", "output.dropout")
 
@@ -97,23 +101,24 @@ class CommsConfig:
         """
         has_preset = any(str(k).startswith("comms.channels.0.") for k in config)
         source: Mapping[str, Any] = config if has_preset else {**_registered_comms_defaults(), **config}
-        count = cfg_int(source, "comms.channels.count", 4)
+        count = cfg_int(source, "comms.channels.count", _default("comms.channels.count"))
         channels = []
         for n in range(count):
             p = f"comms.channels.{n}."
-            kind = cfg_str(source, p + "type", "radio")
+            kind = cfg_str(source, p + "type", _default(_ANY + "type"))
             probs = {}
             for noise in _NOISE:
-                use = cfg_bool(source, f"{p}noise.{noise}.use", False)
-                probs[noise] = cfg_float(source, f"{p}noise.{noise}.p", 0.0) if use else 0.0
+                use = cfg_bool(source, f"{p}noise.{noise}.use", _default(f"{_ANY}noise.{noise}.use"))
+                p_default = _default(f"{_ANY}noise.{noise}.p")
+                probs[noise] = cfg_float(source, f"{p}noise.{noise}.p", p_default) if use else 0.0
             channels.append(
                 Channel(
                     number=n,
                     kind=kind,
-                    range_mm=cfg_float(source, p + "range", 30000),
-                    max_size=cfg_int(source, p + "messages.size", 256),
-                    max_messages=cfg_int(source, p + "messages.max", 1),
-                    bandwidth=cfg_int(source, p + "bandwidth", 0),
+                    range_mm=cfg_float(source, p + "range", _default(_ANY + "range")),
+                    max_size=cfg_int(source, p + "messages.size", _default(_ANY + "messages.size")),
+                    max_messages=cfg_int(source, p + "messages.max", _default(_ANY + "messages.max")),
+                    bandwidth=cfg_int(source, p + "bandwidth", _default(_ANY + "bandwidth")),
                     input_failure_p=probs["input.failure"],
                     input_dropout_p=probs["input.dropout"],
                     output_failure_p=probs["output.failure"],
@@ -122,8 +127,8 @@ class CommsConfig:
             )
         return cls(
             channels=tuple(channels),
-            max_platoon=cfg_int(source, "comms.channels.max.platoon", 1),
-            max_centre=cfg_int(source, "comms.channels.max.centre", 2),
+            max_platoon=cfg_int(source, "comms.channels.max.platoon", _default("comms.channels.max.platoon")),
+            max_centre=cfg_int(source, "comms.channels.max.centre", _default("comms.channels.max.centre")),
         )
 
     def channel(self, number: int) -> Channel | None:

@@ -9,11 +9,15 @@ Every key of the real config files loads, whether the simulator reads it or not.
 treat it as ``key: value``, which is what every shipped file means by it.)
 
 The registry :data:`KNOWN_KEYS` holds every key some module of the simulator reads,
-with its default (SPEC section 4: the values of RCRS's own test-map config).
-Modules declare the keys they read with :func:`register_keys`; a key given as an
-override (``--set KEY=VALUE`` or ``overrides=``) that is not registered is an
-error naming the closest known key. Keys may carry ``{n}`` for an index
-(``comms.channels.{n}.type``).
+with its type and default (SPEC section 4: the values of RCRS's own test-map
+config). It is the one place a simulator key is declared: the physics modules
+take their defaults from it (``rcrs_adapter.sim.kernel.config_field`` and
+``registered_default``) instead of repeating them, and it is complete as soon as
+this module is imported, so overrides are checked the same whichever modules
+are loaded. Other packages declare the keys they read with :func:`register_keys`
+(``rcrs_adapter.modeled`` does); a key given as an override (``--set KEY=VALUE``
+or ``overrides=``) that is not registered is an error naming the closest known
+key. Keys may carry ``{n}`` for an index (``comms.channels.{n}.type``).
 
 >>> cfg = Config({"clear.repair.rate": "20"})
 >>> cfg.get_int("clear.repair.rate"), cfg.get_float("collapse.floor-height")
@@ -66,12 +70,25 @@ def format_value(value: Any) -> str:
 @dataclass(frozen=True, slots=True)
 class Key:
     """A key some module reads: its default (``None``: no default) and value type
-    (``"int"``, ``"float"``, ``"bool"`` or ``"str"``)."""
+    (``"int"``, ``"float"``, ``"bool"`` or ``"str"``).
+
+    An ``{n}`` pattern's default is what a reader uses for an index the files
+    leave out (a channel a comms preset does not name); :class:`Config`'s getters
+    do not fall back to it.
+    """
 
     name: str
     default: str | None
     type: str
     module: str = ""
+
+    def value(self) -> Any:
+        """The default converted to the key's type (None when there is none).
+
+        >>> Key("clear.repair.rate", "15", "float").value(), Key("x", None, "int").value()
+        (15.0, None)
+        """
+        return None if self.default is None else _convert(self.default, self.type)
 
     def check(self, value: str, *, where: str) -> None:
         """Raise :class:`ConfigError` when ``value`` does not parse as this key's type."""
@@ -208,6 +225,13 @@ def _builtin_keys() -> dict[str, Any]:
         "clear.repair.rate": 15,
         "clear.repair.distance": 10000,
         "clear.repair.rad": 2000,
+        # movement (traffic3: RCRS hard-codes the radii and speeds; mm and mm/ms)
+        "traffic3.agent.radius": 500.0,
+        "traffic3.civilian.radius": 200.0,
+        "traffic3.agent.velocity.mean": 0.7,
+        "traffic3.agent.velocity.sd": 0.1,
+        "traffic3.civilian.velocity.mean": 0.2,
+        "traffic3.civilian.velocity.sd": 0.002,
         # perception
         "perception.los.max-distance": 30000,
         "perception.los.ray-count": 72,
@@ -217,15 +241,16 @@ def _builtin_keys() -> dict[str, Any]:
         "civilian.help.probability": 0.1,
         "civilian.ouch.probability": 0.1,
         "civilian.conscious.threshold": 2500,
-        # communication: comms-05-medium
+        # communication: comms-05-medium; a channel's keys that a preset leaves out
+        # take the {n} defaults (comms.py)
         "comms.channels.count": 4,
         "comms.channels.max.platoon": 1,
         "comms.channels.max.centre": 2,
-        "comms.channels.{n}.type": (None, "str"),
-        "comms.channels.{n}.range": (None, "int"),
-        "comms.channels.{n}.messages.size": (None, "int"),
-        "comms.channels.{n}.messages.max": (None, "int"),
-        "comms.channels.{n}.bandwidth": (None, "int"),
+        "comms.channels.{n}.type": "radio",
+        "comms.channels.{n}.range": 30000,
+        "comms.channels.{n}.messages.size": 256,
+        "comms.channels.{n}.messages.max": 1,
+        "comms.channels.{n}.bandwidth": 0,
         "comms.channels.0.type": "voice",
         "comms.channels.0.range": 30000,
         "comms.channels.0.messages.size": 256,
@@ -233,8 +258,8 @@ def _builtin_keys() -> dict[str, Any]:
     }
     for direction in ("input", "output"):
         for noise in ("dropout", "failure"):
-            keys[f"comms.channels.{{n}}.noise.{direction}.{noise}.use"] = (None, "bool")
-            keys[f"comms.channels.{{n}}.noise.{direction}.{noise}.p"] = (None, "float")
+            keys[f"comms.channels.{{n}}.noise.{direction}.{noise}.use"] = False
+            keys[f"comms.channels.{{n}}.noise.{direction}.{noise}.p"] = 0.0
     keys["comms.channels.0.noise.input.dropout.use"] = True
     keys["comms.channels.0.noise.input.dropout.p"] = 0.1
     for channel in (1, 2, 3):

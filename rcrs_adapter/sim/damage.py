@@ -28,14 +28,13 @@ from typing import Any
 
 import numpy as np
 
-from rcrs_adapter.sim.kernel import cfg_float
+from rcrs_adapter.sim.kernel import cfg_float, registered_default
 from rcrs_adapter.sim.world import Human, World
 
 __all__ = ["CAUSES", "Progression", "DamageParams", "admit_to_refuges", "progress_damage",
            "round_half_up"]
 
 CAUSES = ("collapse", "bury", "fire")
-_DEFAULTS = {"collapse": (0.00025, 0.01), "bury": (0.000035, 0.01), "fire": (0.00025, 0.03)}
 
 
 def round_half_up(value: float) -> int:
@@ -88,14 +87,10 @@ class DamageParams:
         """
         parts = {}
         for cause in CAUSES:
-            k, l = _DEFAULTS[cause]  # noqa: E741
             p = f"misc.injury.{cause}."
-            parts[cause] = Progression(
-                k=cfg_float(config, p + "k", k),
-                l=cfg_float(config, p + "l", l),
-                noise_mean=cfg_float(config, p + "noise.mean", 0.1),
-                noise_sd=cfg_float(config, p + "noise.sd", 0.01),
-            )
+            k, l, mean, sd = (cfg_float(config, p + name, registered_default(p + name))  # noqa: E741
+                              for name in ("k", "l", "noise.mean", "noise.sd"))
+            parts[cause] = Progression(k=k, l=l, noise_mean=mean, noise_sd=sd)
         return cls(**parts)
 
     def of(self, cause: str) -> Progression:

@@ -40,7 +40,6 @@ from typing import IO, Any
 
 import numpy as np
 
-from rcrs_adapter.sim import config as _config
 from rcrs_adapter.sim.api import (
     Agent,
     AgentFactory,
@@ -64,7 +63,7 @@ from rcrs_adapter.sim.comms import CommsConfig, Listeners, Utterance, apply_subs
 from rcrs_adapter.sim.damage import DamageParams, admit_to_refuges, progress_damage
 from rcrs_adapter.sim.errors import SimError
 from rcrs_adapter.sim.index import MapIndex
-from rcrs_adapter.sim.kernel import FilteredCommands, cfg_int, filter_commands, is_command
+from rcrs_adapter.sim.kernel import FilteredCommands, cfg_int, filter_commands, is_command, registered_default
 from rcrs_adapter.sim.log import RunLog, command_to_json, human_row
 from rcrs_adapter.sim.movement import FreeSpace, MoveParams, apply_moves, draw_speeds
 from rcrs_adapter.sim.perception import Perception, PerceptionParams, exact_view
@@ -103,21 +102,6 @@ def register_agent_config_prefix(prefix: str) -> None:
 def agent_config_prefixes() -> tuple[str, ...]:
     """The prefixes of the config keys agents see: RCRS's and the registered ones."""
     return AGENT_CONFIG_PREFIXES + tuple(_extra_agent_prefixes)
-
-
-# the engine's own keys (traffic3 radii and speeds: RCRS hard-codes them); every other
-# key the engine reads is registered by rcrs_adapter.sim.config with RCRS's defaults
-_config.register_keys(
-    {
-        "traffic3.agent.radius": 500.0,
-        "traffic3.civilian.radius": 200.0,
-        "traffic3.agent.velocity.mean": 0.7,
-        "traffic3.agent.velocity.sd": 0.1,
-        "traffic3.civilian.velocity.mean": 0.2,
-        "traffic3.civilian.velocity.sd": 0.002,
-    },
-    module="rcrs_adapter.sim.env",
-)
 
 
 def agent_seed(seed: int, agent_id: EntityId) -> int:
@@ -230,7 +214,7 @@ class RescueEnv:
     # --- properties -----------------------------------------------------------------
     @property
     def timesteps(self) -> int:
-        steps = cfg_int(self.scenario.config, "kernel.timesteps", 300)
+        steps = cfg_int(self.scenario.config, "kernel.timesteps", registered_default("kernel.timesteps"))
         return min(steps, self._cycles) if self._cycles is not None else steps
 
     @property
@@ -270,7 +254,7 @@ class RescueEnv:
         self.damage_params = DamageParams.from_config(config)
         self.civilian_params = CivilianParams.from_config(config)
         self.comms = CommsConfig.from_config(config)
-        self.ignore_until = cfg_int(config, "kernel.agents.ignoreuntil", 3)
+        self.ignore_until = cfg_int(config, "kernel.agents.ignoreuntil", registered_default("kernel.agents.ignoreuntil"))
         self.index = MapIndex(world)
         self.free_space = FreeSpace(world)
         self.perception = Perception(world, PerceptionParams.from_config(config), self.index)

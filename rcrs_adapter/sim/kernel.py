@@ -16,11 +16,14 @@ back to its sender in the next observation's ``rejected`` with a reason.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, fields
-from typing import Any
+from typing import Any, get_type_hints
 
 from rcrs_adapter.sim.api import ACTION_TYPES, Command, Rejected, Speak, Subscribe
+from rcrs_adapter.sim.config import KNOWN_KEYS, known_key
+from rcrs_adapter.sim.errors import ConfigError
 
 __all__ = [
     "cfg_bool",
@@ -29,6 +32,7 @@ __all__ = [
     "cfg_str",
     "config_field",
     "params_from_config",
+    "registered_default",
     "FilteredCommands",
     "filter_commands",
     "is_command",
@@ -38,31 +42,63 @@ _TRUE = {"true", "yes", "1", "on"}
 _FALSE = {"false", "no", "0", "off", ""}
 
 
-def config_field(key: str, default: Any) -> Any:
-    """A dataclass field read from config ``key``, ``default`` when it is absent:
-    the one place a physics parameter's key and default are written."""
-    return field(default=default, metadata={"config_key": key})
+def registered_default(key: str) -> Any:
+    """The default of config ``key`` as :mod:`rcrs_adapter.sim.config` registers it,
+    converted to the key's type (None when the key has none). ``key`` may be an
+    ``{n}`` pattern itself (``comms.channels.{n}.range``: the value a reader uses
+    for a channel the files leave out) or an indexed key, which gets its own
+    registration or else its pattern's. The registry is the one place a simulator
+    key's name, type and default are written; readers take defaults from here
+    instead of repeating them.
+
+    >>> registered_default("clear.repair.rate"), registered_default("comms.channels.7.type")
+    (15, 'radio')
+    >>> registered_default("comms.channels.1.bandwidth"), registered_default("comms.channels.{n}.bandwidth")
+    (1024, 0)
+    >>> registered_default("clear.repair.rat")
+    Traceback (most recent call last):
+    ...
+    rcrs_adapter.sim.errors.ConfigError: config key 'clear.repair.rat' is read but not registered in rcrs_adapter.sim.config
+    """
+    known = KNOWN_KEYS.get(key) or known_key(key)
+    if known is None:
+        raise ConfigError(f"config key {key!r} is read but not registered in rcrs_adapter.sim.config")
+    return known.value()
+
+
+def config_field(key: str) -> Any:
+    """A dataclass field read from config ``key``, defaulting to the key's
+    registered default (:func:`registered_default`)."""
+    return field(default=registered_default(key), metadata={"config_key": key})
 
 
 def params_from_config(cls: type, config: Mapping[str, Any]) -> Any:
-    """An instance of the parameter dataclass ``cls`` whose fields are
-    :func:`config_field`\ s, each converted to its default's type.
+    r"""An instance of the parameter dataclass ``cls`` whose fields are
+    :func:`config_field`\ s, each read as the field's annotated type (``bool``,
+    ``int``, ``float`` or ``str``; a key RCRS reads as an integer may be a float
+    field, as ``clear.repair.rate`` is).
 
     >>> from dataclasses import dataclass
     >>> @dataclass(frozen=True)
     ... class P:
-    ...     rate: float = config_field("clear.repair.rate", 15.0)
-    ...     rays: int = config_field("perception.los.ray-count", 72)
+    ...     rate: float = config_field("clear.repair.rate")
+    ...     rays: int = config_field("perception.los.ray-count")
     >>> params_from_config(P, {"clear.repair.rate": "20 # m2"})
     P(rate=20.0, rays=72)
+    >>> params_from_config(P, {})
+    P(rate=15.0, rays=72)
     """
-    convert = {bool: cfg_bool, int: cfg_int, float: cfg_float, str: cfg_str}
-    values = {
-        f.name: convert[type(f.default)](config, f.metadata["config_key"], f.default)
-        for f in fields(cls)
-        if "config_key" in f.metadata
-    }
-    return cls(**values)
+    readers = _field_readers(cls)
+    return cls(**{name: read(config, key, default) for name, (read, key, default) in readers.items()})
+
+
+@functools.cache
+def _field_readers(cls: type) -> dict[str, tuple[Any, str, Any]]:
+    """Field name -> (cfg_* reader for its annotated type, config key, default)."""
+    by_type = {bool: cfg_bool, int: cfg_int, float: cfg_float, str: cfg_str}
+    hints = get_type_hints(cls)
+    return {f.name: (by_type[hints[f.name]], f.metadata["config_key"], f.default)
+            for f in fields(cls) if "config_key" in f.metadata}
 
 
 def cfg_str(config: Mapping[str, Any], key: str, default: str) -> str:

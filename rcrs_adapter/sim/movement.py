@@ -55,12 +55,12 @@ _TOLERANCE_MM = 50.0
 
 @dataclass(frozen=True)
 class MoveParams:
-    agent_radius_mm: float = config_field("traffic3.agent.radius", 500.0)
-    civilian_radius_mm: float = config_field("traffic3.civilian.radius", 200.0)
-    agent_velocity_mean: float = config_field("traffic3.agent.velocity.mean", 0.7)  # mm/ms
-    agent_velocity_sd: float = config_field("traffic3.agent.velocity.sd", 0.1)
-    civilian_velocity_mean: float = config_field("traffic3.civilian.velocity.mean", 0.2)
-    civilian_velocity_sd: float = config_field("traffic3.civilian.velocity.sd", 0.002)
+    agent_radius_mm: float = config_field("traffic3.agent.radius")
+    civilian_radius_mm: float = config_field("traffic3.civilian.radius")
+    agent_velocity_mean: float = config_field("traffic3.agent.velocity.mean")  # mm/ms
+    agent_velocity_sd: float = config_field("traffic3.agent.velocity.sd")
+    civilian_velocity_mean: float = config_field("traffic3.civilian.velocity.mean")
+    civilian_velocity_sd: float = config_field("traffic3.civilian.velocity.sd")
 
     @classmethod
     def from_config(cls, config: Mapping[str, Any]) -> MoveParams:

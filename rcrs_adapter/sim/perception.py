@@ -72,10 +72,10 @@ def round_to(value: int, precision: int) -> int:
 
 @dataclass(frozen=True)
 class PerceptionParams:
-    max_distance_mm: float = config_field("perception.los.max-distance", 30000.0)
-    ray_count: int = config_field("perception.los.ray-count", 72)
-    hp_precision: int = config_field("perception.los.precision.hp", 1000)
-    damage_precision: int = config_field("perception.los.precision.damage", 50)
+    max_distance_mm: float = config_field("perception.los.max-distance")
+    ray_count: int = config_field("perception.los.ray-count")
+    hp_precision: int = config_field("perception.los.precision.hp")
+    damage_precision: int = config_field("perception.los.precision.damage")
 
     @classmethod
     def from_config(cls, config: Mapping[str, Any]) -> PerceptionParams:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import filecmp
+from collections.abc import Mapping
 from pathlib import Path
 
 import pytest
@@ -179,3 +180,175 @@ def test_as_strings_merges_defaults_and_files() -> None:
     assert strings["other.key"] == "true"
     assert strings["collapse.floor-height"] == "7.0"
     assert not any("{n}" in key for key in strings)
+
+
+# --- the registry is the one place a simulator key is declared -------------------------------
+class _RecordingConfig(Config):
+    """A Config that notes every key looked up in it (by the engine's modules)."""
+
+    __slots__ = ("read",)
+
+    def __init__(self, config: Config) -> None:
+        super().__init__(dict(config), source=config.source)
+        self.read: set[str] = set()
+
+    def __getitem__(self, key: str) -> str:
+        self.read.add(key)
+        return super().__getitem__(key)
+
+    def raw(self, key: str) -> str:
+        self.read.add(key)
+        return super().raw(key)
+
+
+class _RecordingMapping(Mapping[str, str]):
+    """An agent's StaticMap.config that notes every key the agent looks up."""
+
+    def __init__(self, data: Mapping[str, str], read: set[str]) -> None:
+        self._data, self.read = dict(data), read
+
+    def __getitem__(self, key: str) -> str:
+        self.read.add(key)
+        return self._data[key]
+
+    def __iter__(self):  # noqa: ANN204
+        return iter(self._data)
+
+    def __len__(self) -> int:
+        return len(self._data)
+
+
+def _recorded_run(folder: Path, agents: str, cycles: int) -> tuple[set[str], set[str]]:
+    """The keys the engine and the agents read in a short run on ``folder``."""
+    from dataclasses import replace
+
+    from rcrs_adapter.sim.agents import resolve_agents
+    from rcrs_adapter.sim.env import RescueEnv
+    from rcrs_adapter.sim.scenario import load_scenario
+
+    inner = resolve_agents(agents)
+    agent_read: set[str] = set()
+
+    def factory(agent_id, kind, static_map, seed):  # noqa: ANN001, ANN202
+        return inner(agent_id, kind, replace(static_map, config=_RecordingMapping(static_map.config, agent_read)),
+                     seed)
+
+    scenario = load_scenario(folder)
+    config = _RecordingConfig(scenario.config)
+    RescueEnv(replace(scenario, config=config), agents=factory, cycles=cycles).run(seed=3)
+    return config.read, agent_read
+
+
+@pytest.mark.parametrize(("scenario", "agents"), [("test", "default"), ("score-3", "modeled")])
+def test_every_key_a_module_reads_is_known(rcrs_maps_dir: Path, scenario: str, agents: str) -> None:
+    from tests.conftest import EXAMPLES
+
+    folder = rcrs_maps_dir / "test" if scenario == "test" else EXAMPLES / "scenarios" / scenario
+    engine_read, agent_read = _recorded_run(folder, agents, cycles=12)
+    assert {"clear.repair.rate", "traffic3.agent.radius", "misc.injury.bury.k", "comms.channels.1.bandwidth",
+            "collapse.floor-height", "gis.map.max-floor", "kernel.timesteps"} <= engine_read
+    assert "clear.repair.distance" in agent_read
+    unknown = sorted(key for key in engine_read | agent_read if known_key(key) is None)
+    assert unknown == []
+
+
+def _log_of_run(folder: Path, agents: str, *, config: Config | None = None, agent_config: dict | None = None) -> str:
+    import io
+    from dataclasses import replace
+
+    from rcrs_adapter.sim.agents import resolve_agents
+    from rcrs_adapter.sim.env import RescueEnv
+    from rcrs_adapter.sim.scenario import load_scenario
+
+    inner = resolve_agents(agents)
+
+    def factory(agent_id, kind, static_map, seed):  # noqa: ANN001, ANN202
+        if agent_config is not None:
+            static_map = replace(static_map, config=agent_config)
+        return inner(agent_id, kind, static_map, seed)
+
+    scenario = load_scenario(folder)
+    if config is not None:
+        scenario = replace(scenario, config=config)
+    stream = io.StringIO()
+    RescueEnv(scenario, agents=factory, cycles=25, log=stream).run(seed=2)
+    return stream.getvalue()
+
+
+def test_a_key_left_out_reads_as_its_registered_default(rcrs_maps_dir: Path) -> None:
+    """Every module falls back to the registry's default, not a value of its own:
+    a run with no config at all equals the run with every registered default
+    written out, and agents that see no config play as those that see it."""
+    test_map = rcrs_maps_dir / "test"
+    spelled_out = Config(Config().as_strings())
+    assert len(spelled_out) > 250
+    assert _log_of_run(test_map, "default", config=Config()) == _log_of_run(test_map, "default", config=spelled_out)
+    assert _log_of_run(test_map, "default", agent_config={}) == _log_of_run(test_map, "default")
+
+
+def test_a_channel_a_preset_leaves_out_takes_the_pattern_defaults() -> None:
+    from rcrs_adapter.sim.comms import CommsConfig
+    from rcrs_adapter.sim.kernel import registered_default
+
+    comms = CommsConfig.from_config({"comms.channels.count": "2", "comms.channels.0.type": "voice"})
+    second = comms.channels[1]
+    assert (second.kind, second.range_mm, second.max_size, second.max_messages, second.bandwidth) == (
+        "radio", 30000.0, 256, 1, 0)
+    for name, value in [("type", second.kind), ("range", second.range_mm), ("messages.size", second.max_size),
+                        ("messages.max", second.max_messages), ("bandwidth", second.bandwidth)]:
+        assert registered_default(f"comms.channels.{{n}}.{name}") == value
+        assert registered_default(f"comms.channels.7.{name}") == value  # an index nothing registers
+    assert second.input_failure_p == second.output_dropout_p == 0.0
+    # the medium preset's channel 1 is registered on its own: a config without any
+    # channel takes it whole
+    assert CommsConfig.from_config({}).channels[1].bandwidth == registered_default("comms.channels.1.bandwidth") == 1024
+
+
+def test_physics_parameters_default_to_the_registry() -> None:
+    from dataclasses import fields
+
+    from rcrs_adapter.sim.civilians import CivilianParams
+    from rcrs_adapter.sim.clear import ClearParams
+    from rcrs_adapter.sim.damage import DamageParams
+    from rcrs_adapter.sim.kernel import registered_default
+    from rcrs_adapter.sim.movement import MoveParams
+    from rcrs_adapter.sim.perception import PerceptionParams
+
+    checked = 0
+    for cls in (ClearParams, MoveParams, PerceptionParams, CivilianParams):
+        assert cls() == cls.from_config({}) == cls.from_config(Config().as_strings())
+        for f in fields(cls):
+            assert getattr(cls(), f.name) == registered_default(f.metadata["config_key"])
+            checked += 1
+    assert checked == 16
+    assert DamageParams.from_config({}) == DamageParams.from_config(Config().as_strings())
+    assert DamageParams.from_config({}).bury.k == registered_default("misc.injury.bury.k") == 3.5e-05
+    assert DamageParams.from_config({"misc.injury.bury.k": "0.5"}).bury.k == 0.5
+
+
+def test_the_registry_is_complete_without_the_physics_modules() -> None:
+    """Overrides are checked the same whichever modules are loaded: importing the
+    config module alone registers every engine key (traffic3's were registered by
+    the engine module, so `rcrs info --set traffic3.agent.radius=...` failed)."""
+    import subprocess
+    import sys
+
+    code = ("import sys, rcrs_adapter.sim.config as c\n"
+            "assert 'rcrs_adapter.sim.env' not in sys.modules\n"
+            "print(len([k for k in c.KNOWN_KEYS if not k.startswith('modeled.')]))")
+    alone = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    from rcrs_adapter.sim import env  # every engine module
+
+    assert env.RescueEnv is not None
+
+    assert int(alone) == len([k for k in KNOWN_KEYS if not k.startswith("modeled.")])
+    assert known_key("traffic3.agent.radius") is not None
+
+
+def test_rcrs_info_checks_overrides_by_the_registry(rcrs_maps_dir: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from rcrs_adapter.cli import main
+
+    assert main(["info", str(rcrs_maps_dir / "test"), "--set", "traffic3.agent.radius=400", "--format", "json"]) == 0
+    capsys.readouterr()
+    assert main(["info", str(rcrs_maps_dir / "test"), "--set", "traffic3.agent.radios=400"]) == 1
+    assert "did you mean 'traffic3.agent.radius'" in capsys.readouterr().err
