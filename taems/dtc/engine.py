@@ -36,7 +36,8 @@ from taems.model import nle as nles
 from taems.model.distribution import Distribution
 from taems.dtc.problem import Problem
 
-__all__ = ["Scenarios", "Outcome", "execute", "execute_point", "execute_vectorised", "enumerate_scenarios", "sample_scenarios", "joint_size"]
+__all__ = ["Scenarios", "Outcome", "execute", "execute_point", "execute_vectorised", "execute_merged", "Merged",
+           "enumerate_scenarios", "sample_scenarios", "joint_size", "MERGE_LIMIT", "FINAL_MERGE_LIMIT"]
 
 _EPS = 1e-9
 Array = NDArray[np.float64]
@@ -309,54 +310,11 @@ def execute_vectorised(problem: Problem, sequences: Sequence[Sequence[int]], sce
     seqs = [np.array(list(seq) + [-1], dtype=np.int64) for seq in sequences]
     ptr = np.zeros((A, S), dtype=np.int64)
     free = np.zeros((A, S))
-    cols = np.arange(S)
     for _ in range(len(plan)):
-        cand = np.full((A, S), np.inf)
-        skip = np.zeros((A, S), dtype=bool)
-        nxt = np.stack([seqs[a][ptr[a]] for a in range(A)]) if A else np.zeros((0, S), dtype=np.int64)
-        for a in range(A):
-            for k in _distinct(nxt[a]):
-                if k < 0:
-                    continue
-                mask = nxt[a] == k
-                m = problem.methods[k]
-                t = np.maximum(free[a], m.est)
-                never = np.zeros(S, dtype=bool)
-                until = free[a].copy()
-                for j, g in enumerate(m.gates):
-                    if g.kind != "enables":
-                        continue
-                    act = st.activation(g.source)
-                    t = np.maximum(t, act + _value(scen, (k, j, "delay"), g.delay))
-                    nv = st.never_active(g.source)
-                    never |= nv
-                    until = np.maximum(until, np.where(nv, st.known_until(g.source), 0.0))
-                for j in m.after:
-                    if j in plan:
-                        t = np.maximum(t, np.where(st.processed[j], st.finish[j], np.inf))
-                c = np.where(never, until, t)
-                cand[a] = np.where(mask, c, cand[a])
-                skip[a] = np.where(mask, never, skip[a])
-        pending = nxt >= 0
-        if not pending.any():
+        step = _choose(problem, st, scen, seqs, ptr, free, plan)
+        if step is None:
             break
-        best = np.argmin(cand, axis=0)
-        when = cand[best, cols]
-        stuck = ~np.isfinite(when) & pending.any(axis=0)
-        if stuck.any():
-            # a method that would wait forever is skipped at its agent's free time
-            first = np.argmax(pending, axis=0)
-            best = np.where(stuck, first, best)
-            when = np.where(stuck, free[best, cols], when)
-        active = pending.any(axis=0)
-        for a in range(A):
-            chosen_a = active & (best == a)
-            if not chosen_a.any():
-                continue
-            for k in _distinct(nxt[a][chosen_a]):
-                mask = chosen_a & (nxt[a] == k)
-                _process(problem, st, scen, int(k), mask, when, skip[a] | stuck, free[a])
-                ptr[a] = np.where(mask, ptr[a] + 1, ptr[a])
+        _advance(problem, st, scen, step, ptr, free)
     root_q = st.node_state(problem.root_index, np.inf)[0]
     arr = st.arrays
     if plan:
@@ -366,6 +324,87 @@ def execute_vectorised(problem: Problem, sequences: Sequence[Sequence[int]], sce
         makespan = cost = np.zeros(S)
     return Outcome(scen.weight, root_q, makespan, cost, arr["start"], arr["finish"], arr["quality"], arr["ran"],
                    st.index)
+
+
+@dataclass
+class _Step:
+    """Who acts next on every scenario: agent ``best`` starts (or skips) its next
+    method ``nxt[best]`` at ``when``; ``skip[a]`` marks a skip, ``stuck`` a forced one."""
+
+    nxt: NDArray[np.int64]  # (A, S) next method per agent, -1 when done
+    skip: NDArray[np.bool_]  # (A, S)
+    best: NDArray[np.int64]  # (S,)
+    when: Array  # (S,)
+    stuck: NDArray[np.bool_]  # (S,)
+    active: NDArray[np.bool_]  # (S,)
+
+    def take(self, cols: NDArray[np.int64]) -> "_Step":
+        return _Step(self.nxt[:, cols], self.skip[:, cols], self.best[cols], self.when[cols], self.stuck[cols],
+                     self.active[cols])
+
+
+def _choose(
+    problem: Problem,
+    st: _State,
+    scen: Scenarios,
+    seqs: Sequence[NDArray[np.int64]],
+    ptr: NDArray[np.int64],
+    free: Array,
+    plan: set[int],
+) -> _Step | None:
+    """The next event on every scenario (None when every agent is done)."""
+    A, S = ptr.shape
+    cand = np.full((A, S), np.inf)
+    skip = np.zeros((A, S), dtype=bool)
+    nxt = np.stack([seqs[a][ptr[a]] for a in range(A)]) if A else np.zeros((0, S), dtype=np.int64)
+    for a in range(A):
+        for k in _distinct(nxt[a]):
+            if k < 0:
+                continue
+            mask = nxt[a] == k
+            m = problem.methods[k]
+            t = np.maximum(free[a], m.est)
+            never = np.zeros(S, dtype=bool)
+            until = free[a].copy()
+            for j, g in enumerate(m.gates):
+                if g.kind != "enables":
+                    continue
+                act = st.activation(g.source)
+                t = np.maximum(t, act + _value(scen, (k, j, "delay"), g.delay))
+                nv = st.never_active(g.source)
+                never |= nv
+                until = np.maximum(until, np.where(nv, st.known_until(g.source), 0.0))
+            for j in m.after:
+                if j in plan:
+                    t = np.maximum(t, np.where(st.processed[j], st.finish[j], np.inf))
+            c = np.where(never, until, t)
+            cand[a] = np.where(mask, c, cand[a])
+            skip[a] = np.where(mask, never, skip[a])
+    pending = nxt >= 0
+    if not pending.any():
+        return None
+    cols = np.arange(S)
+    best = np.argmin(cand, axis=0)
+    when = cand[best, cols]
+    stuck = ~np.isfinite(when) & pending.any(axis=0)
+    if stuck.any():
+        # a method that would wait forever is skipped at its agent's free time
+        first = np.argmax(pending, axis=0)
+        best = np.where(stuck, first, best)
+        when = np.where(stuck, free[best, cols], when)
+    return _Step(nxt, skip, best, when, stuck, pending.any(axis=0))
+
+
+def _advance(problem: Problem, st: _State, scen: Scenarios, step: _Step, ptr: NDArray[np.int64], free: Array) -> None:
+    """Carry out ``step``: start or skip the chosen methods, move the agents' pointers."""
+    for a in range(ptr.shape[0]):
+        chosen_a = step.active & (step.best == a)
+        if not chosen_a.any():
+            continue
+        for k in _distinct(step.nxt[a][chosen_a]):
+            mask = chosen_a & (step.nxt[a] == k)
+            _process(problem, st, scen, int(k), mask, step.when, step.skip[a] | step.stuck, free[a])
+            ptr[a] = np.where(mask, ptr[a] + 1, ptr[a])
 
 
 def _distinct(x: NDArray[np.int64]) -> list[int]:
@@ -592,3 +631,383 @@ def execute_point(problem: Problem, sequences: Sequence[Sequence[int]], scen: Sc
     cost = sum(st.cost[k] for k in st.ran)
     return Outcome(scen.weight, np.array([root_q]), np.array([makespan]), np.array([cost]), start, finish, mq, ran,
                    index)
+
+
+# -- exact evaluation by merged enumeration ------------------------------------------------
+# The joint outcome space of a plan grows as the product of its methods' supports, but
+# what the rest of an execution depends on is much smaller: the agents' positions and
+# free times, the makespan and cost so far, and the outcomes of the methods something
+# still reads (NLE sources, ``q_seq_*`` predecessors, the root's QAF tree). A method's
+# outcome is drawn only when it starts (a skipped method draws nothing), and after every
+# step the scenarios whose remaining futures are identical are merged (probabilities
+# added). A task is folded into its (quality, start, finish, ran) once all its methods
+# are done and nothing reads them any more; times nothing reads are reset. Expectations are exact (the same rules as
+# :func:`execute`, on the same joint distribution), and so are the final distributions.
+
+#: Largest number of merged scenarios :func:`execute_merged` carries before giving up,
+#: by default (a failed attempt then costs about one 4,096-scenario evaluation).
+MERGE_LIMIT = 1 << 12
+#: The limit meant for the final evaluation of a kept plan (costs up to ~0.3 s).
+FINAL_MERGE_LIMIT = 1 << 16
+
+
+@dataclass(frozen=True)
+class Merged:
+    """Result of :func:`execute_merged`: final merged scenarios (root quality,
+    makespan, total cost, probability) and each method's expectations."""
+
+    weight: Array
+    quality: Array
+    duration: Array
+    cost: Array
+    start: dict[int, float]
+    finish: dict[int, float]
+    method_quality: dict[int, float]
+    run_probability: dict[int, float]
+    peak: int  # largest number of scenarios carried at once
+
+    def mean(self, x: Array) -> float:
+        return float(np.dot(x, self.weight))
+
+
+class _MergedState(_State):
+    """:class:`_State` whose folded tasks report their stored quality where done."""
+
+    def __init__(self, problem: Problem, plan_methods: set[int], size: int) -> None:
+        super().__init__(problem, plan_methods, size)
+        self.folded: dict[int, list] = {}  # node -> [q, start, finish, ran, complete]
+
+    def node_state(self, node: int, t: Array | float) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
+        f = self.folded.get(node)
+        if f is None:
+            return super().node_state(node, t)
+        comp = f[4]
+        if comp.all():
+            return f[0], f[1], f[2], f[3]
+        got = super().node_state(node, t)
+        if not comp.any():
+            return got
+        return tuple(np.where(comp, x, y) for x, y in zip(f[:4], got))  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class _MergePlan:
+    """What a plan's merged execution needs to know, computed once per plan."""
+
+    agent: dict[int, int]  # method -> agent row
+    position: dict[int, int]  # method -> position in its agent's sequence
+    length: tuple[int, ...]  # methods per agent
+    readers: dict[int, tuple[int, ...]]  # method -> plan methods that read it while running
+    need_start: frozenset[int]  # nodes whose start / finish / ran the QAFs above read
+    need_finish: frozenset[int]
+    need_ran: frozenset[int]
+    folds: tuple[tuple[int, tuple[int, ...]], ...]  # foldable task, methods to wait for (bottom-up)
+    parents: dict[int, tuple[int, ...]]
+    supports: dict[int, tuple[Array, Array, Array, Array]]
+
+
+def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergePlan:
+    p = problem
+    plan = {k for seq in sequences for k in seq}
+    readers: dict[int, set[int]] = {k: set() for k in plan}
+    for k in plan:
+        m = p.methods[k]
+        for e in m.gates + m.effects:
+            for j in plan.intersection(p.under[e.source]) if e.source >= 0 else ():
+                readers[j].add(k)
+        for j in plan.intersection(m.after):
+            readers[j].add(k)
+    parents: dict[int, list[int]] = {}
+    for n, kids in enumerate(p.children):
+        for c in kids:
+            parents.setdefault(c, []).append(n)
+    need_s: set[int] = set()
+    need_f: set[int] = set()
+    need_r: set[int] = set()
+    # top-down: a parent's start (finish) is its children's first start (last finish)
+    order: list[int] = []
+    seen: set[int] = set()
+
+    def visit(n: int) -> None:
+        if n in seen:
+            return
+        seen.add(n)
+        for q in parents.get(n, ()):
+            visit(q)
+        order.append(n)
+
+    for n in range(len(p.labels)):
+        visit(n)
+    for n in order:  # parents first
+        for q in parents.get(n, ()):
+            kids = p.children[q]
+            name = p.qaf[q]
+            seq = name in qafs.SEQUENCE and len(kids) > 1
+            if q in need_s or name == "q_sync_sum" or (seq and kids.index(n) > 0):
+                need_s.add(n)
+            if q in need_f or name == "q_last" or (seq and kids.index(n) < len(kids) - 1):
+                need_f.add(n)
+            if q in need_r or q in need_s or q in need_f or name in qafs.ORDER_SENSITIVE:
+                need_r.add(n)
+    height: dict[int, int] = {}
+
+    def h(n: int) -> int:
+        if n not in height:
+            height[n] = 0 if p.is_method[n] else 1 + max((h(c) for c in p.children[n]), default=0)
+        return height[n]
+
+    folds = []
+    for n in sorted((n for n in range(len(p.labels)) if not p.is_method[n]), key=lambda n: (h(n), n)):
+        below = plan.intersection(p.under[n])
+        if below:
+            wait = set(below).union(*(readers[k] for k in below))
+            folds.append((n, tuple(sorted(wait))))
+    return _MergePlan(
+        agent={k: a for a, seq in enumerate(sequences) for k in seq},
+        position={k: i for seq in sequences for i, k in enumerate(seq)},
+        length=tuple(len(seq) for seq in sequences),
+        readers={k: tuple(sorted(v)) for k, v in readers.items()},
+        need_start=frozenset(need_s), need_finish=frozenset(need_f), need_ran=frozenset(need_r),
+        folds=tuple(folds),
+        parents={n: tuple(v) for n, v in parents.items()},
+        supports={k: _merged_support(problem, k) for k in plan},
+    )
+
+
+def _merged_support(problem: Problem, k: int) -> tuple[Array, Array, Array, Array]:
+    """Method ``k``'s (quality, duration) support with equal pairs merged, each with
+    its conditional mean cost (costs only add up)."""
+    key = ("merged-support", k)
+    got = problem.memo.get(key)
+    if got is None:
+        q, d, c, w = _method_support(problem, k, False)
+        pairs, inv = np.unique(np.stack([q, d]), axis=1, return_inverse=True)
+        inv = inv.ravel()
+        pw = np.bincount(inv, weights=w, minlength=pairs.shape[1])
+        pc = np.bincount(inv, weights=w * c, minlength=pairs.shape[1])
+        keep = pw > 0
+        got = problem.memo[key] = (pairs[0][keep], pairs[1][keep], pc[keep] / pw[keep], pw[keep] / pw.sum())
+    return got
+
+
+@dataclass
+class _Carried:
+    """The merged scenarios: probability, agents' positions and free times, makespan
+    and (mean) cost so far, the methods' recorded outcomes and the folded tasks."""
+
+    weight: Array
+    ptr: NDArray[np.int64]
+    free: Array
+    makespan: Array
+    cost: Array
+    arrays: dict[str, NDArray]
+    folded: dict[int, list]
+
+    def take(self, cols: NDArray[np.int64]) -> "_Carried":
+        return _Carried(self.weight[cols], self.ptr[:, cols], self.free[:, cols], self.makespan[cols],
+                        self.cost[cols], {n: a[:, cols] for n, a in self.arrays.items()},
+                        {n: [x[cols] for x in f] for n, f in self.folded.items()})
+
+
+def execute_merged(problem: Problem, sequences: Sequence[Sequence[int]], *, limit: int = MERGE_LIMIT) -> Merged | None:
+    """Exact expected Q/D/C of a plan by enumeration with merged scenarios (see above).
+
+    The quality and makespan distributions are exact too; the cost distribution is
+    that of the cost's conditional means (its mean is exact). Returns None when the
+    plan has random delays or powers (not handled here) or when more than ``limit``
+    scenarios would have to be carried at once.
+    """
+    plan = {k for seq in sequences for k in seq}
+    ms = sorted(plan)
+    if _random_variables(problem, ms):
+        return None
+    mp = _merge_plan(problem, sequences)
+    A, P = len(sequences), len(ms)
+    seqs = [np.array(list(seq) + [-1], dtype=np.int64) for seq in sequences]
+    cur = _Carried(np.ones(1), np.zeros((A, 1), dtype=np.int64), np.zeros((A, 1)), np.zeros(1), np.zeros(1),
+                   {name: np.zeros((P, 1), dtype=bool if name == "ran" else np.float64)
+                    for name in ("ran", "start", "finish", "quality")}, {})
+    sums = {name: dict.fromkeys(ms, 0.0) for name in ("start", "finish", "method_quality", "run_probability")}
+    M = len(problem.methods)
+    size_of = np.zeros(M, dtype=np.int64)
+    base_of = np.zeros(M, dtype=np.int64)
+    offset = 0
+    for k in ms:
+        size_of[k], base_of[k] = mp.supports[k][0].size, offset
+        offset += mp.supports[k][0].size
+    all_q, all_d, all_c, all_w = (np.concatenate([mp.supports[k][i] for k in ms]) if ms else np.zeros(0)
+                                  for i in range(4))
+    rows = {k: i for i, k in enumerate(ms)}
+    peak = 1
+    for _ in range(P):
+        S = cur.weight.size
+        st = _rebuild(problem, plan, mp, cur, rows)
+        step = _choose(problem, st, Scenarios(cur.weight, {}, {}, {}, {}), seqs, cur.ptr, cur.free, plan)
+        if step is None:
+            break
+        cols = np.arange(S)
+        k_col = np.where(step.active, step.nxt[step.best, cols], -1)
+        counts = np.where(k_col >= 0, size_of[np.maximum(k_col, 0)], 1)
+        total = int(counts.sum())
+        if total > limit:
+            return None
+        peak = max(peak, total)
+        # draw the outcome of the method each scenario starts now
+        rep = np.repeat(cols, counts)
+        within = np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)
+        k_rep = k_col[rep]
+        has = k_rep >= 0
+        row = np.where(has, base_of[np.maximum(k_rep, 0)] + within, 0)
+        cur = cur.take(rep)
+        if all_w.size:
+            cur.weight = cur.weight * np.where(has, all_w[row], 1.0)
+        step = step.take(rep)
+        st = _rebuild(problem, plan, mp, cur, rows)
+        qd, dd, cd = {}, {}, {}
+        for k in _distinct(k_rep[has]):
+            on = k_rep == k
+            qd[k], dd[k], cd[k] = (np.where(on, x[row], 0.0) for x in (all_q, all_d, all_c))
+        _advance(problem, st, Scenarios(cur.weight, qd, dd, cd, {}), step, cur.ptr, cur.free)
+        arr = st.arrays
+        for k in qd:
+            i = rows[k]
+            on = k_rep == k
+            w_on = cur.weight * on
+            sums["start"][k] += float(np.dot(w_on, arr["start"][i]))
+            sums["finish"][k] += float(np.dot(w_on, arr["finish"][i]))
+            ran = arr["ran"][i] & on
+            sums["method_quality"][k] += float(np.dot(cur.weight, np.where(ran, arr["quality"][i], 0.0)))
+            sums["run_probability"][k] += float(cur.weight[ran].sum())
+            cur.makespan = np.where(ran, np.maximum(cur.makespan, arr["finish"][i]), cur.makespan)
+            cur.cost = cur.cost + np.where(ran, arr["cost"][i], 0.0)
+        cur.arrays = {name: arr[name] for name in cur.arrays}
+        _fold(st, mp, cur.ptr)
+        cur.folded = st.folded
+        _forget(problem, mp, cur, rows)
+        cur = _merge(cur)
+    st = _rebuild(problem, plan, mp, cur, rows)
+    root_q = np.asarray(st.node_state(problem.root_index, np.inf)[0], dtype=np.float64) + np.zeros(cur.weight.size)
+    total_w = cur.weight.sum()
+    return Merged(cur.weight / total_w, root_q, cur.makespan, cur.cost,
+                  *({k: v / total_w for k, v in sums[name].items()}
+                    for name in ("start", "finish", "method_quality", "run_probability")), peak=peak)
+
+
+def _processed(mp: _MergePlan, ptr: NDArray[np.int64], k: int) -> NDArray[np.bool_]:
+    return ptr[mp.agent[k]] > mp.position[k]
+
+
+def _all_processed(mp: _MergePlan, ptr: NDArray[np.int64], methods: Sequence[int]) -> NDArray[np.bool_]:
+    out = np.ones(ptr.shape[1], dtype=bool)
+    for k in methods:
+        out &= _processed(mp, ptr, k)
+    return out
+
+
+def _rebuild(problem: Problem, plan: set[int], mp: _MergePlan, cur: _Carried, rows: dict[int, int]) -> _MergedState:
+    st = _MergedState(problem, plan, cur.weight.size)
+    for name, a in cur.arrays.items():
+        st.arrays[name][:] = a
+    for k, i in rows.items():
+        st.arrays["processed"][i] = _processed(mp, cur.ptr, k)
+    st.folded = {n: list(f) for n, f in cur.folded.items()}
+    return st
+
+
+def _fold(st: _MergedState, mp: _MergePlan, ptr: NDArray[np.int64]) -> None:
+    """Store the quality (and times) of every foldable task whose methods are done and
+    no longer read."""
+    S = st.size
+    for n, wait in mp.folds:
+        comp = _all_processed(mp, ptr, wait)
+        old = st.folded.get(n)
+        if old is None:
+            if not comp.any():
+                continue
+            z = np.zeros(S)
+            old = [z, z, z, np.zeros(S, dtype=bool), np.zeros(S, dtype=bool)]
+        new = comp & ~old[4]
+        if new.any():
+            st.folded.pop(n, None)
+            got = st.node_state(n, np.inf)
+            vals = [np.where(new, np.asarray(g) + np.zeros(S, dtype=np.asarray(g).dtype), o) for g, o in zip(got, old[:4])]
+            old = vals + [comp]
+        st.folded[n] = old
+
+
+def _forget(problem: Problem, mp: _MergePlan, cur: _Carried, rows: dict[int, int]) -> None:
+    """Reset what nothing reads any more to canonical values, so equal futures merge."""
+    p = problem
+    ptr = cur.ptr
+    done_fold = {n: f[4] for n, f in cur.folded.items()}
+
+    def absorbed(node: int) -> NDArray[np.bool_] | None:
+        """Where every parent of ``node`` is a folded task that is complete."""
+        out = None
+        for q in mp.parents.get(node, ()):
+            c = done_fold.get(q)
+            if c is None:
+                return None
+            out = c if out is None else out & c
+        return out
+
+    def canon(node: int, vals: list) -> None:  # vals: quality, start, finish, ran
+        if node not in mp.need_start:
+            vals[1] = np.zeros_like(vals[1])
+        if node not in mp.need_finish:
+            vals[2] = np.zeros_like(vals[2])
+        if not ({node} & (mp.need_ran | mp.need_start | mp.need_finish)):
+            vals[3] = vals[0] > 0
+
+    for n, f in cur.folded.items():
+        vals = f[:4]
+        canon(n, vals)
+        gone = absorbed(n)
+        if gone is not None and gone.any():
+            vals = [np.where(gone, np.zeros_like(x), x) for x in vals]
+        f[:4] = vals
+    arr = cur.arrays
+    for k, i in rows.items():
+        node = p.methods[k].node
+        free_now = _all_processed(mp, ptr, mp.readers[k]) & _processed(mp, ptr, k)
+        vals = [arr["quality"][i], arr["start"][i], arr["finish"][i], arr["ran"][i]]
+        fixed = list(vals)
+        canon(node, fixed)
+        if k in mp.readers and mp.readers[k]:
+            # read methods keep their finish (activation) until every reader started
+            fixed[2] = np.where(free_now, fixed[2], vals[2])
+            fixed[3] = np.where(free_now, fixed[3], vals[3])
+        gone = absorbed(node)
+        if gone is not None:
+            gone = gone & free_now
+            fixed = [np.where(gone, np.zeros_like(x), x) for x in fixed]
+        arr["quality"][i], arr["start"][i], arr["finish"][i], arr["ran"][i] = fixed
+    # an agent that is done no longer has a free time that matters
+    for a, n in enumerate(mp.length):
+        cur.free[a] = np.where(ptr[a] >= n, 0.0, cur.free[a])
+
+
+def _merge(cur: _Carried) -> _Carried:
+    """Merge scenarios whose state is equal: probabilities add, costs average."""
+    parts = [cur.ptr.astype(np.float64), cur.free, cur.makespan[None]]
+    parts += [a.astype(np.float64) for a in cur.arrays.values()]
+    for n in sorted(cur.folded):
+        parts += [np.asarray(x, dtype=np.float64)[None] for x in cur.folded[n]]
+    key = np.round(np.concatenate(parts, axis=0), 9) + 0.0
+    key = key[key.min(axis=1) != key.max(axis=1)]
+    S = cur.weight.size
+    if key.shape[0] == 0:
+        group = np.zeros(S, dtype=np.int64)
+        first = np.zeros(1, dtype=np.int64)
+    else:
+        order = np.lexsort(key[::-1])
+        ks = key[:, order]
+        new = np.concatenate(([True], np.any(ks[:, 1:] != ks[:, :-1], axis=0)))
+        group = np.empty(S, dtype=np.int64)
+        group[order] = np.cumsum(new) - 1
+        first = order[new]
+    w = np.bincount(group, weights=cur.weight)
+    cost = np.bincount(group, weights=cur.weight * cur.cost) / np.where(w > 0, w, 1.0)
+    out = cur.take(first)
+    out.weight, out.cost = w, cost
+    return out

@@ -1,7 +1,12 @@
-"""Analytic evaluation of a plan by distribution arithmetic, for large outcome spaces.
+"""Analytic evaluation of a plan whose joint outcome space is too large to enumerate.
 
-When a plan's joint outcome space is too large to enumerate, its Q/D/C
-distributions are propagated method by method with :class:`Distribution`
+First :func:`taems.dtc.engine.execute_merged` is tried: the same execution rules on
+the joint distribution, with a method's outcome drawn only when it starts and
+scenarios with identical futures merged after every step. When that stays within
+``merge_limit`` carried scenarios the result is exact (``"exact": True``; the cost
+distribution is then that of conditional mean costs, its mean exact).
+
+Otherwise distributions are propagated method by method with :class:`Distribution`
 arithmetic, the classic DTC way: start = max(agent free, earliest start, enablers'
 activation), finish = start + duration (convolution), P(deadline met) from the
 uncompressed finish distribution, the root's quality by
@@ -10,8 +15,10 @@ agents (product of CDFs), the cost as a sum. Every step treats what it combines 
 independent; that is exact for one agent's chain of methods and for independent
 branches, and an approximation where two quantities share history (two methods
 whose finish times both depend on one earlier method, an enabler feeding a QAF with
-its target). :mod:`taems.dtc.engine` with enumerated scenarios is the exact
-reference; the Monte Carlo tests measure the difference.
+its target): ``"exact": False``. The makespan is then typically a few percent high
+(E[max] of positively correlated finish times is smaller than under independence).
+:mod:`taems.dtc.engine` with enumerated scenarios is the exact reference; the Monte
+Carlo tests measure the difference.
 """
 
 from __future__ import annotations
@@ -20,6 +27,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from taems.dtc import engine
 from taems.dtc.problem import Problem
 from taems.model import nle as nles
 from taems.model import qaf as qafs
@@ -249,12 +257,29 @@ def _processing_order(problem: Problem, plan: Sequence[Sequence[int]]) -> list[t
     return out
 
 
-def propagate(problem: Problem, plan: Sequence[Sequence[int]], *, max_points: int = 16) -> dict:
-    """Distributions and expectations of ``plan`` under independence (see module doc).
+def propagate(problem: Problem, plan: Sequence[Sequence[int]], *, max_points: int = 16,
+              merge_limit: int = engine.MERGE_LIMIT) -> dict:
+    """Distributions and expectations of ``plan`` (see module doc).
 
-    Returns a dict with ``quality``, ``duration``, ``cost`` (Distributions) and per
-    method ``start``, ``finish`` (expected), ``method_quality``, ``run_probability``.
+    ``merge_limit`` bounds the merged exact evaluation tried first (0: skip it; the
+    final evaluation of a kept plan can afford :data:`taems.dtc.engine.FINAL_MERGE_LIMIT`).
+    Returns a dict with ``quality``, ``duration``, ``cost`` (Distributions), per
+    method ``start``, ``finish`` (expected), ``method_quality``, ``run_probability``,
+    and ``exact`` (True when the merged evaluation succeeded).
     """
+    merged = engine.execute_merged(problem, plan, limit=merge_limit) if merge_limit else None
+    if merged is not None:
+        w = merged.weight
+        return {
+            "quality": Distribution(merged.quality, w).compress(max_points),
+            "duration": Distribution(merged.duration, w).compress(max_points),
+            "cost": Distribution(merged.cost, w).compress(max_points),
+            "start": merged.start,
+            "finish": merged.finish,
+            "method_quality": merged.method_quality,
+            "run_probability": merged.run_probability,
+            "exact": True,
+        }
     st = _Prop(problem, plan, max_points)
     free = [_ZERO] * len(plan)
     for a, k in _processing_order(problem, plan):
@@ -275,4 +300,5 @@ def propagate(problem: Problem, plan: Sequence[Sequence[int]], *, max_points: in
         "finish": st.finish_mean,
         "method_quality": {k: st.qual[k].expected() for k in st.in_plan},
         "run_probability": dict(st.run),
+        "exact": False,
     }

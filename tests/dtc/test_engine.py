@@ -8,7 +8,9 @@ from hypothesis import strategies as st
 
 from taems.dtc import engine, schedule
 from taems.dtc.problem import compile_problem
+from taems.dtc.propagate import propagate
 from taems.errors import NoFeasibleSchedule
+from taems.model.distribution import Distribution
 from tests.dtc.gen import random_structure
 
 
@@ -39,3 +41,56 @@ def test_point_engine_equals_vectorised_engine(seed, n, agents, windows):
         assert pt.cost[0] == vec.cost[i]
         assert np.array_equal(pt.ran[:, 0], vec.ran[:, i])
         assert np.allclose(pt.start[:, 0], vec.start[:, i], equal_nan=True)
+
+
+def _plans(count: int, max_joint: int):
+    """Seeded (problem, plan) pairs from the scheduler's top schedules."""
+    out = []
+    for seed in range(count):
+        rng = np.random.default_rng(seed)
+        s = random_structure(rng, int(rng.integers(3, 10)), n_agents=int(rng.integers(1, 4)),
+                             windows=seed % 2 == 0, points=2 + (seed % 3 == 0))
+        try:
+            best = schedule(s)[0]
+        except NoFeasibleSchedule:
+            continue
+        p = compile_problem(s)
+        plan = tuple(tuple(p.method_index[m] for m in seq) for seq in best.sequences)
+        ms = sorted(k for seq in plan for k in seq)
+        if engine.joint_size(p, ms, with_cost=False) <= max_joint:
+            out.append((seed, p, plan, ms))
+    return out
+
+
+def test_merged_enumeration_equals_full_enumeration():
+    """execute_merged (outcomes drawn when a method starts, equal futures merged) gives
+    the expectations and the Q/D distributions of the full enumeration."""
+    compared = merged_smaller = 0
+    for seed, p, plan, ms in _plans(40, 20_000):
+        full = engine.execute(p, plan, engine.enumerate_scenarios(p, ms, with_cost=False))
+        got = engine.execute_merged(p, plan, limit=10**6)
+        assert got is not None
+        w = full.weight
+        for a, b in ((full.quality, got.quality), (full.duration, got.duration), (full.cost, got.cost)):
+            assert abs(full.mean(a) - got.mean(b)) <= 1e-9 * max(1.0, abs(full.mean(a))), seed
+        for a, b in ((full.quality, got.quality), (full.duration, got.duration)):
+            da, db = Distribution(np.round(a, 6), w), Distribution(np.round(b, 6), got.weight)
+            assert np.allclose(da.values, db.values) and np.allclose(da.probs, db.probs), seed
+        for k in ms:
+            i = full.index[k]
+            assert np.isclose(full.start[i] @ w, got.start[k]), seed
+            assert np.isclose(full.finish[i] @ w, got.finish[k]), seed
+            assert np.isclose(full.method_quality[i] @ w, got.method_quality[k]), seed
+            assert np.isclose(full.ran[i].astype(float) @ w, got.run_probability[k]), seed
+        compared += 1
+        merged_smaller += got.peak < full.weight.size
+    assert compared >= 25
+    assert merged_smaller >= 5  # merging does shrink the spaces it carries
+
+
+def test_merged_gives_up_beyond_its_limit():
+    seed, p, plan, ms = next(x for x in _plans(40, 20_000) if engine.execute_merged(x[1], x[2]).peak > 64)
+    assert engine.execute_merged(p, plan, limit=64) is None
+    r = propagate(p, plan, merge_limit=64)
+    assert r["exact"] is False and r["quality"].expected() >= 0
+    assert propagate(p, plan, merge_limit=10**6)["exact"] is True
