@@ -5,7 +5,9 @@ From the observer's position, ``perception.los.ray-count`` (72) rays of length
 the first wall it meets (an impassable edge of a building); every area with an
 edge the ray reaches before that is seen. Road edges and blockade outlines do not
 stop rays. A human is seen when it is within range and the straight line to it
-crosses no wall.
+crosses no wall; "within range" is RCRS's ``getObjectsInRange``, a rectangle query:
+no farther than the view distance along x and along y (a square, so up to 1.41
+view distances on a diagonal), not a disc.
 
 What a seen entity reports (one ChangeSet per observer per cycle):
 
@@ -303,14 +305,17 @@ class Perception:
                      sights: list[tuple[tuple[EntityId, ...], np.ndarray]], humans_xy: np.ndarray,
                      human_list: list[Human]) -> list[np.ndarray]:
         """Per observer, the indices (into ``human_list``, ascending) of the other
-        humans within range whose straight line from the observer crosses no wall:
+        humans within range (the square) whose straight line from the observer crosses no wall:
         every (observer, human, wall) triple of the cycle in one numpy batch."""
         n = len(observers)
         if n == 0 or len(human_list) == 0:
             return [np.empty(0, dtype=np.int64) for _ in range(n)]
         origins = np.array([(x, y) for x, y, _ in queries], dtype=float).reshape(-1, 2)
-        d2 = ((origins[:, None, :] - humans_xy[None, :, :]) ** 2).sum(axis=2)
-        within = d2 <= self.params.max_distance_mm ** 2
+        # RCRS's getObjectsInRange is an R-tree rectangle query: the square of half-side
+        # the view distance around the observer
+        r = self.params.max_distance_mm
+        offset = np.abs(origins[:, None, :] - humans_xy[None, :, :])
+        within = (offset[:, :, 0] <= r) & (offset[:, :, 1] <= r)
         position = {h.id: j for j, h in enumerate(human_list)}
         for k, observer in enumerate(observers):
             j = position.get(observer.id)

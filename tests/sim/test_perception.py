@@ -57,6 +57,17 @@ def test_range_29_m_seen_31_m_not():
     assert seen == [CIV, FB]
 
 
+def test_range_is_a_square_as_rcrs_getobjectsinrange():
+    # RCRS takes the humans of an R-tree rectangle query around the observer: on a
+    # diagonal a human 5.66 m away is within a 5 m view distance, 5.5 m along x is not
+    world = strip_world(3, humans=[(PF, "police", 1), (CIV, "civilian", 1), (FB, "fire", 1)])
+    place(world, PF, 1000, 1000)
+    place(world, CIV, 5000, 5000)  # 4 m along x and y: 5.66 m
+    place(world, FB, 6500, 1000)  # 5.5 m along x
+    _, seen = perceive(world, PF, PerceptionParams(max_distance_mm=5000))
+    assert seen == [CIV]
+
+
 def test_others_hp_and_damage_are_coarsened():
     world = strip_world(1, humans=[(PF, "police", 1), (CIV, "civilian", 1)])
     civilian = world.humans[CIV]
@@ -134,8 +145,9 @@ def test_batched_line_of_sight_matches_one_observer_at_a_time():
     batch = perception._humans_seen(observers, queries, sights, xy, humans)
     total = 0
     for observer, (x, y, _), (_, walls), seen in zip(observers, queries, sights, batch):
-        d2 = np.sum((xy - (x, y)) ** 2, axis=1)
-        near = [j for j in np.nonzero(d2 <= 30000.0 ** 2)[0] if humans[j].id != observer.id]
+        offset = np.abs(xy - (x, y))  # RCRS's range: the square around the observer
+        square = (offset[:, 0] <= 30000.0) & (offset[:, 1] <= 30000.0)
+        near = [j for j in np.nonzero(square)[0] if humans[j].id != observer.id]
         clear = perception._line_clear(x, y, xy[near], walls) if near else []
         expected = [j for j, ok in zip(near, clear) if ok]
         assert list(seen) == expected
