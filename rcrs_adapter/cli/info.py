@@ -1,8 +1,9 @@
 """``rcrs info SCENARIO``: what a scenario holds, and what the earthquake does to it.
 
 Counts roads, buildings (refuges included), refuges, civilians and agents by
-type; then runs the collapse of t = 1 with the given seed (default: the config's
-``random.seed``), exactly as a run does, and reports the blockades, their total
+type; then runs the collapse of t = 1 of a run with the given seed (default: the
+config's ``random.seed``), exactly as the run does (``collapse.seed``, when set,
+fixes the earthquake whatever the seed), and reports the blockades, their total
 repair cost and the civilians the collapse buries.
 
 This module also holds the scenario arguments every ``rcrs`` command shares
@@ -19,11 +20,13 @@ from typing import Any
 __all__ = ["add_parser", "add_scenario_arguments", "scenario_from_args", "scenario_info", "run"]
 
 
-def add_scenario_arguments(parser: argparse.ArgumentParser) -> None:
-    """SCENARIO, ``--map``, ``--config`` and ``--set KEY=VALUE`` (repeatable)."""
+def add_scenario_arguments(parser: argparse.ArgumentParser, *, optional: bool = False) -> None:
+    """SCENARIO (left out only when ``optional``), ``--map``, ``--config`` and
+    ``--set KEY=VALUE`` (repeatable)."""
     parser.add_argument(
         "scenario",
         metavar="SCENARIO",
+        nargs="?" if optional else None,
         help="an RCRS scenario folder (map/map.gml, map/scenario.xml, config/), a folder with "
         "scenario.xml, or a scenario.xml file",
     )
@@ -49,12 +52,13 @@ def scenario_from_args(args: argparse.Namespace):
 
 
 def scenario_info(scenario, seed: int | None = None) -> dict[str, Any]:
-    """The ``rcrs info`` figures for a loaded scenario."""
-    from rcrs_adapter.sim.collapse import collapse
-    from rcrs_adapter.sim.scenario import random_stream
+    """The ``rcrs info`` figures for a loaded scenario and run seed (None: the
+    config's ``random.seed``); the earthquake is the run's, so ``collapse.seed``
+    holds it fixed when set (the rows of ``rcrs experiment`` and ``rcrs sweep``
+    take ``buried_civilians`` from here)."""
+    from rcrs_adapter.viz.scene import collapsed_world
 
-    seed = scenario.default_seed if seed is None else seed
-    world = scenario.build_world(seed)
+    world, result = collapsed_world(scenario, seed)
     counts = {
         "roads": sum(1 for _ in world.roads()),
         "buildings": sum(1 for _ in world.buildings()),
@@ -64,7 +68,6 @@ def scenario_info(scenario, seed: int | None = None) -> dict[str, Any]:
             kind: sum(1 for h in world.agents() if h.kind == kind) for kind in ("police", "ambulance", "fire")
         },
     }
-    result = collapse(world, random_stream(scenario.earthquake_seed(seed), "collapse"))
     buried = sum(1 for human_id in result.buried if world.humans[human_id].kind == "civilian")
     return {
         **counts,

@@ -4,10 +4,13 @@
                 [--screenshot shot.png [--cycle N] [--select ID]]
 
 The file has no outside references (script, style and data inline): open it in a
-browser from disk. The map comes from the scenario the run was made on: give it
-with ``--scenario``, or leave it out when the log's scenario name is a folder
-beside the log, in the working directory or in ``examples/scenarios``. Exit
-codes: 0 success, 1 bad input, 2 usage. ``--screenshot`` also takes a picture of
+browser from disk. The map comes from the scenario the run was made on, found
+where the log's header says (its paths are relative to the log), with the run's
+``--set`` overrides; when it has moved, a folder of its name beside the log, in
+the working directory or in ``examples/scenarios`` holding the same files (the
+header's hashes) is taken, else the error says to give ``--scenario``, which
+(like ``--map`` and ``--config``) overrides the header. Exit codes: 0 success, 1
+bad input, 2 usage. ``--screenshot`` also takes a picture of
 the replay at ``--cycle`` with human ``--select`` clicked, in headless Chromium
 (selenium, Debian's chromium and chromium-driver).
 """
@@ -19,20 +22,14 @@ import sys
 from pathlib import Path
 from typing import Any
 
-__all__ = ["add_parser", "run", "find_scenario"]
+__all__ = ["add_parser", "run", "search_roots"]
 
 
-def find_scenario(name: str, log_path: Path) -> Path | None:
-    """The folder named ``name`` beside the log, in the working directory, or in
-    the checkout's ``examples/scenarios`` (first found), else None."""
-    if not name or Path(name).name != name:
-        return None
-    roots = [log_path.resolve().parent, Path.cwd(), Path(__file__).resolve().parents[2] / "examples" / "scenarios"]
-    for root in roots:
-        candidate = root / name
-        if candidate.is_dir():
-            return candidate
-    return None
+def search_roots(log_path: Path) -> list[Path]:
+    """Where a scenario the log names is looked for by name when it is not where
+    the header says: beside the log, the working directory, the checkout's
+    ``examples/scenarios``."""
+    return [log_path.resolve().parent, Path.cwd(), Path(__file__).resolve().parents[2] / "examples" / "scenarios"]
 
 
 def _check_screenshot_choice(log: Any, cycle: int | None, select: int | None) -> None:
@@ -49,7 +46,8 @@ def add_parser(subparsers: Any) -> None:
     parser = subparsers.add_parser("replay", help="write a self-contained HTML replay of a run log",
                                    description=__doc__.split("\n\n")[0])
     parser.add_argument("log", metavar="RUN.jsonl", help="a run log (rcrs run --log)")
-    parser.add_argument("--scenario", metavar="DIR", help="the scenario the run was made on (default: found by name)")
+    parser.add_argument("--scenario", metavar="DIR",
+                        help="the scenario the run was made on (default: where the log says, else found by name)")
     parser.add_argument("--map", dest="map_dir", metavar="DIR", help="the map folder (or map.gml) to use")
     parser.add_argument("--config", dest="config_dir", metavar="DIR", help="the config folder (or .cfg file) to use")
     parser.add_argument("-o", "--out", required=True, metavar="FILE", help="the HTML file to write")
@@ -61,7 +59,7 @@ def add_parser(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from rcrs_adapter.sim.errors import SimError
-    from rcrs_adapter.sim.scenario import load_scenario
+    from rcrs_adapter.sim.log import load_logged_scenario
     from rcrs_adapter.viz.replay import write_replay
     from rcrs_adapter.viz.scene import read_run_log
 
@@ -72,14 +70,8 @@ def run(args: argparse.Namespace) -> int:
     try:
         log = read_run_log(args.log)
         _check_screenshot_choice(log, args.cycle, args.select)
-        scenario_path = args.scenario
-        if scenario_path is None:
-            name = str(log.header.get("scenario", ""))
-            scenario_path = find_scenario(name, Path(args.log))
-            if scenario_path is None:
-                raise SimError(f"the log's scenario {name!r} is not beside the log, in the working directory "
-                               "or in examples/scenarios: give it with --scenario", file=args.log)
-        scenario = load_scenario(scenario_path, map_dir=args.map_dir, config_dir=args.config_dir)
+        scenario, warnings = load_logged_scenario(log.header, args.log, scenario=args.scenario, map_dir=args.map_dir,
+                                                  config_dir=args.config_dir, search=search_roots(Path(args.log)))
         write_replay(scenario, log, args.out)
         if args.screenshot is not None:
             from rcrs_adapter.viz.browser import screenshot_replay
@@ -88,4 +80,6 @@ def run(args: argparse.Namespace) -> int:
     except (SimError, OSError, RuntimeError) as err:
         print(f"rcrs replay: error: {err}", file=sys.stderr)
         return 1
+    for warning in warnings:  # after the replay: an error, when there is one, says enough
+        print(f"rcrs replay: warning: {warning}", file=sys.stderr)
     return 0

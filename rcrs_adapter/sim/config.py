@@ -418,14 +418,23 @@ class Config(Mapping[str, str]):
     through typed getters that fall back to the registered defaults.
 
     As a mapping it holds what the files and overrides set (strings); use
-    :meth:`as_strings` for that plus every registered default.
+    :meth:`as_strings` for that plus every registered default. :attr:`overrides`
+    holds the keys set by :meth:`with_overrides` (what a run log records, so a
+    replay rebuilds the run's config from the files).
     """
 
-    __slots__ = ("_data", "source")
+    __slots__ = ("_data", "source", "overrides")
 
-    def __init__(self, data: Mapping[str, Any] | None = None, *, source: str | None = None) -> None:
+    def __init__(
+        self,
+        data: Mapping[str, Any] | None = None,
+        *,
+        source: str | None = None,
+        overrides: Mapping[str, Any] | None = None,
+    ) -> None:
         self._data: dict[str, str] = {k: format_value(v) for k, v in (data or {}).items()}
         self.source = source
+        self.overrides: dict[str, str] = {k: format_value(v) for k, v in (overrides or {}).items()}
 
     # Mapping
     def __getitem__(self, key: str) -> str:
@@ -499,21 +508,23 @@ class Config(Mapping[str, str]):
         """A copy with ``overrides`` applied. Each key must be one a module reads
         (:data:`KNOWN_KEYS`) and each value must parse as that key's type."""
         data = dict(self._data)
+        applied = dict(self.overrides)
         for key, value in (overrides or {}).items():
             known = known_key(key)
             if known is None:
                 raise UnknownConfigKey(key, _closest_key(key), file=where)
             text = format_value(value)
             known.check(text, where=where)
-            data[key] = text
-        return Config(data, source=self.source)
+            data[key] = applied[key] = text
+        return Config(data, source=self.source, overrides=applied)
 
     def with_comms_preset(self, name: str) -> Config:
         """A copy whose ``comms.*`` keys come from a bundled preset
         (:data:`COMMS_PRESETS`, e.g. ``"comms-01-full"``)."""
         data = {k: v for k, v in self._data.items() if not k.startswith("comms.")}
         data.update(comms_preset(name))
-        return Config(data, source=self.source)
+        overrides = {k: v for k, v in self.overrides.items() if not k.startswith("comms.")}
+        return Config(data, source=self.source, overrides=overrides)
 
     def as_strings(self) -> dict[str, str]:
         """Every registered default, overlaid with what the files and overrides set."""

@@ -64,7 +64,7 @@ from rcrs_adapter.sim.damage import DamageParams, admit_to_refuges, progress_dam
 from rcrs_adapter.sim.errors import SimError
 from rcrs_adapter.sim.index import MapIndex
 from rcrs_adapter.sim.kernel import FilteredCommands, cfg_int, filter_commands, is_command, registered_default
-from rcrs_adapter.sim.log import RunLog, command_to_json, human_row
+from rcrs_adapter.sim.log import RunLog, command_to_json, human_row, scenario_source
 from rcrs_adapter.sim.movement import FreeSpace, MoveParams, apply_moves, draw_speeds
 from rcrs_adapter.sim.perception import Perception, PerceptionParams, exact_view
 from rcrs_adapter.sim.rescue import RescueOutcome, apply_loads, apply_rescues
@@ -284,7 +284,7 @@ class RescueEnv:
             else:
                 self._log = RunLog(self._log_target)
             self._log.header({
-                "scenario": self.scenario.name,
+                **scenario_source(self.scenario, self._log_target),
                 "seed": self.seed,
                 "timesteps": self.timesteps,
                 "areas": len(world.areas),

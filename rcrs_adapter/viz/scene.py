@@ -4,8 +4,9 @@ run log (``rcrs run --log``).
 
 The run log holds the humans and the blockade diffs of every cycle but not the
 map, nor the buildings' brokenness: both come from the scenario, rebuilt with the
-log's seed (the collapse of t = 1 draws from its own stream, so the same seed gives
-the same collapsed buildings the run had). Cycle 0 is the state at start (the
+log's seed and the run's overrides (the collapse of t = 1 draws from its own
+stream, seeded by ``collapse.seed`` when set, else the run's seed, so the scenario
+gives the same collapsed buildings the run had). Cycle 0 is the state at start (the
 log's header); cycle t is the state after t was simulated.
 """
 
@@ -204,14 +205,24 @@ def read_run_log(source: str | PathLike[str] | IO[str]) -> RunRecord:
 
 
 # --- from the scenario -----------------------------------------------------------------------
-def collapsed_world(scenario: Any, seed: int):  # noqa: ANN201 - a sim World
-    """The world of ``scenario`` at ``seed`` after the earthquake of t = 1 and its
-    injuries (applied at t = 2 in a run), with its collapse result."""
+def collapsed_world(scenario: Any, seed: int | None = None):  # noqa: ANN201 - a sim World
+    """The world of a run of ``scenario`` with ``seed`` (None: the scenario's own)
+    after the earthquake of t = 1 and its injuries (applied at t = 2 in a run),
+    with its collapse result. The earthquake is drawn as the run draws it: from
+    ``collapse.seed`` when the config sets it, else from ``seed``
+    (``Scenario.earthquake_seed``).
+
+    >>> from tests.conftest import RCRS_MAPS
+    >>> from rcrs_adapter.sim.scenario import load_scenario
+    >>> fixed = load_scenario(RCRS_MAPS / "test", overrides={"collapse.seed": 7})
+    >>> collapsed_world(fixed, 1)[1].total_repair_cost == collapsed_world(fixed, 2)[1].total_repair_cost
+    True
+    """
     from rcrs_adapter.sim.collapse import apply_injuries, collapse
     from rcrs_adapter.sim.scenario import random_stream
 
     world = scenario.build_world(seed)
-    result = collapse(world, random_stream(seed, "collapse"))
+    result = collapse(world, random_stream(scenario.earthquake_seed(seed), "collapse"))
     apply_injuries(world, result.injuries)
     return world, result
 

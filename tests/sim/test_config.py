@@ -272,7 +272,9 @@ def _log_of_run(folder: Path, agents: str, *, config: Config | None = None, agen
         scenario = replace(scenario, config=config)
     stream = io.StringIO()
     RescueEnv(scenario, agents=factory, cycles=25, log=stream).run(seed=2)
-    return stream.getvalue()
+    header, rest = stream.getvalue().split("\n", 1)
+    assert '"source":' in header
+    return rest  # the header's source holds a hash of the config, which is not the point here
 
 
 def test_a_key_left_out_reads_as_its_registered_default(rcrs_maps_dir: Path) -> None:

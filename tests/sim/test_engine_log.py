@@ -86,3 +86,49 @@ def test_a_generated_city_runs(tmp_path):
     assert result.cycles == 12 and len(env.agent_ids) == 7
     assert sum(1 for _ in env.world.civilians()) == 12
     assert 0 < result.score_rsl21 <= 12
+
+
+def _header(path):
+    with open(path, encoding="utf-8") as stream:
+        return stream.readline()
+
+
+def test_the_header_says_where_the_scenario_is_relative_to_the_log(tmp_path, monkeypatch):
+    import hashlib
+    import shutil
+
+    from rcrs_adapter.cli import main
+
+    scenario = shutil.copytree(RCRS_MAPS / "test", tmp_path / "maps" / "test")
+    (tmp_path / "logs").mkdir()
+    monkeypatch.chdir(tmp_path / "logs")
+    args = ["run", str(scenario), "--agents", "null", "--cycles", "2", "--set", "collapse.seed=5"]
+    assert main([*args, "--log", "one.jsonl"]) == 0
+    assert main([*args, "--log", "two.jsonl"]) == 0
+    header = json.loads(_header("one.jsonl"))
+    source = header["source"]
+    assert header["scenario"] == "test"
+    assert source["relative_to"] == "log"
+    assert (source["map"], source["scenario"], source["config"]) == (
+        "../maps/test/map/map.gml", "../maps/test/map/scenario.xml", "../maps/test/config")
+    assert source["sha256"]["map"] == hashlib.sha256((scenario / "map" / "map.gml").read_bytes()).hexdigest()
+    assert source["sha256"]["scenario"] == hashlib.sha256((scenario / "map" / "scenario.xml").read_bytes()).hexdigest()
+    assert source["overrides"] == {"collapse.seed": "5"}
+    # nothing machine-specific: no absolute path, and two runs write the same header
+    assert str(tmp_path) not in _header("one.jsonl") and "/work/" not in _header("one.jsonl")
+    assert _header("one.jsonl") == _header("two.jsonl")
+    # a log written elsewhere records the path from there
+    (tmp_path / "deeper" / "still").mkdir(parents=True)
+    assert main([*args, "--log", str(tmp_path / "deeper" / "still" / "run.jsonl")]) == 0
+    deeper = json.loads(_header(tmp_path / "deeper" / "still" / "run.jsonl"))["source"]
+    assert deeper["map"] == "../../maps/test/map/map.gml"
+    assert deeper["sha256"] == source["sha256"]
+
+
+def test_a_log_to_a_stream_records_paths_from_the_working_directory(monkeypatch):
+    monkeypatch.chdir(RCRS_MAPS)
+    buffer = io.StringIO()
+    RescueEnv(RCRS_MAPS / "test", cycles=1, log=buffer).run(seed=1)
+    source = json.loads(buffer.getvalue().splitlines()[0])["source"]
+    assert source["relative_to"] == "cwd"
+    assert source["scenario"] == "test/map/scenario.xml" and source["overrides"] == {}

@@ -76,15 +76,19 @@ def test_script_end_in_data_cannot_end_the_element(data) -> None:
 
 def test_cli_finds_the_scenario_by_name(recorded_run, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     out = tmp_path / "replay.html"
+    log = tmp_path / "a" / "b" / "c" / "run.jsonl"  # the header's relative paths lead nowhere from here
+    log.parent.mkdir(parents=True)
+    log.write_text(recorded_run.log_path.read_text())
     monkeypatch.chdir(SCENARIO.parent)  # the log names "score-3", a folder here
-    assert main(["replay", str(recorded_run.log_path), "-o", str(out)]) == 0
+    assert main(["replay", str(log), "-o", str(out)]) == 0
     assert embedded(out.read_text())["meta"]["cycles"] == CYCLES
 
 
 def test_cli_errors(recorded_run, tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
                     capsys: pytest.CaptureFixture[str]) -> None:
     monkeypatch.chdir(tmp_path)
-    log = tmp_path / "run.jsonl"
+    log = tmp_path / "deeper" / "run.jsonl"  # the header's paths, relative to the log, lead nowhere from here
+    log.parent.mkdir()
     log.write_text(recorded_run.log_path.read_text().replace('"scenario":"score-3"', '"scenario":"nowhere"'))
     assert main(["replay", str(log), "-o", str(tmp_path / "r.html")]) == 1
     err = capsys.readouterr().err
@@ -128,3 +132,101 @@ def test_the_viewer_assets_are_package_data() -> None:
     assets = [p for p in (package / "viz").iterdir() if p.is_file() and p.suffix not in (".py", ".pyc")]
     assert {p.name for p in assets} >= {"replay.html", "replay.js"}
     assert [p.name for p in assets if p not in shipped] == []
+
+
+# --- finding the run's scenario from the log's header -------------------------------------------
+@pytest.fixture()
+def logged_elsewhere(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
+    """A copy of the test map, a run of it logged in another folder (with an
+    override), and a third folder to replay from."""
+    import shutil
+
+    from tests.conftest import RCRS_MAPS
+
+    scenario = shutil.copytree(RCRS_MAPS / "test", tmp_path / "maps" / "city")
+    (tmp_path / "logs").mkdir()
+    (tmp_path / "elsewhere").mkdir()
+    log = tmp_path / "logs" / "run.jsonl"
+    assert main(["run", str(scenario), "--agents", "null", "--cycles", "3", "--seed", "2",
+                 "--set", "collapse.seed=9", "--log", str(log)]) == 0
+    monkeypatch.chdir(tmp_path / "elsewhere")
+    return scenario, log
+
+
+def test_replay_finds_the_scenario_the_header_names_from_anywhere(logged_elsewhere, capsys) -> None:
+    from rcrs_adapter.sim.log import load_logged_scenario
+    from rcrs_adapter.sim.scenario import load_scenario
+    from rcrs_adapter.viz.scene import collapsed_world
+
+    scenario, log = logged_elsewhere
+    assert main(["replay", str(log), "-o", "replay.html"]) == 0
+    assert capsys.readouterr().err == ""
+    page = embedded(Path("replay.html").read_text())
+    assert page["meta"]["scenario"] == "city" and page["meta"]["cycles"] == 3
+    # the run's override is applied: the collapsed buildings are those of collapse.seed 9
+    found, warnings = load_logged_scenario(read_run_log(log).header, log)
+    assert warnings == [] and found.config.get_int("collapse.seed") == 9 and found.earthquake_seed(2) == 9
+    run_world, _ = collapsed_world(load_scenario(scenario, overrides={"collapse.seed": 9}), 2)
+    other_world, _ = collapsed_world(load_scenario(scenario), 2)
+    replayed, _ = collapsed_world(found, 2)
+    broken = lambda w: {a.id: a.brokenness for a in w.areas.values()}  # noqa: E731
+    assert broken(replayed) == broken(run_world) != broken(other_world)
+
+
+def test_replay_of_a_moved_scenario_says_to_give_it(logged_elsewhere, capsys) -> None:
+    scenario, log = logged_elsewhere
+    moved = scenario.rename(scenario.parent / "moved")
+    assert main(["replay", str(log), "-o", "replay.html"]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1
+    assert "'city'" in err and "no longer at ../maps/city/map/scenario.xml" in err and "--scenario DIR" in err
+    assert main(["replay", str(log), "--scenario", str(moved), "-o", "replay.html"]) == 0
+    assert capsys.readouterr().err == ""  # the very files: no warning
+    # a folder of the scenario's name beside the log is taken when its files are the run's
+    moved.rename(log.parent / "city")
+    assert main(["replay", str(log), "-o", "replay.html"]) == 0
+
+
+def test_replay_of_a_changed_scenario_says_what_changed(logged_elsewhere, capsys) -> None:
+    scenario, log = logged_elsewhere
+    xml = scenario / "map" / "scenario.xml"
+    xml.write_text(xml.read_text() + "\n<!-- edited -->\n")
+    assert main(["replay", str(log), "-o", "replay.html"]) == 1
+    err = capsys.readouterr().err
+    assert "scenario.xml" in err and "changed since the run" in err and "--scenario" in err
+    assert "map.gml" not in err
+    # given explicitly, the scenario is used, with a warning
+    assert main(["replay", str(log), "--scenario", str(scenario), "-o", "replay.html"]) == 0
+    assert "warning: scenario.xml" in capsys.readouterr().err
+
+
+def test_replay_of_a_log_without_a_source_finds_the_scenario_by_name(logged_elsewhere) -> None:
+    scenario, log = logged_elsewhere
+    lines = log.read_text().splitlines(keepends=True)
+    header = json.loads(lines[0])
+    del header["source"]
+    old = log.parent / "old.jsonl"
+    old.write_text(json.dumps(header) + "\n" + "".join(lines[1:]))
+    assert main(["replay", str(old), "-o", "replay.html"]) == 1
+    scenario.rename(log.parent / "city")  # now beside the log
+    assert main(["replay", str(old), "-o", "replay.html"]) == 0
+
+
+def test_render_of_a_log_needs_no_scenario_and_draws_the_runs_earthquake(logged_elsewhere, capsys) -> None:
+    """``rcrs render --log`` finds the scenario as the replay does, and the collapsed
+    buildings are the run's (collapse.seed 9), not those of the run's seed."""
+    from rcrs_adapter.sim.log import load_logged_scenario
+    from rcrs_adapter.viz.scene import scene_from_log
+
+    scenario, log = logged_elsewhere
+    assert main(["render", "--log", str(log), "-o", "map.svg"]) == 0
+    assert capsys.readouterr().err == "" and Path("map.svg").read_text().startswith("<?xml")
+    record = read_run_log(log)
+    found, _ = load_logged_scenario(record.header, log)
+    collapsed = {a.id for a in scene_from_log(found, record).areas if a.collapsed}
+    from rcrs_adapter.sim.scenario import load_scenario
+
+    plain = {a.id for a in scene_from_log(load_scenario(scenario), record).areas if a.collapsed}
+    assert collapsed != plain
+    assert main(["render", "-o", "map.svg"]) == 2
+    assert "give SCENARIO, or --log" in capsys.readouterr().err
