@@ -132,3 +132,28 @@ def test_a_log_to_a_stream_records_paths_from_the_working_directory(monkeypatch)
     source = json.loads(buffer.getvalue().splitlines()[0])["source"]
     assert source["relative_to"] == "cwd"
     assert source["scenario"] == "test/map/scenario.xml" and source["overrides"] == {}
+
+
+def test_rcrs_info_and_sweep_rows_count_the_civilians_the_run_buried():
+    """``buried_civilians`` of `rcrs info` and of the experiment rows (sweep.run_one,
+    through cli.info.scenario_info) is what the run itself buried, with and
+    without a fixed earthquake (collapse.seed)."""
+    from rcrs_adapter.cli.info import scenario_info
+    from rcrs_adapter.sim.scenario import load_scenario
+    from rcrs_adapter.sweep import RunSpec, run_one
+
+    counts = {}
+    for overrides in ((), (("collapse.seed", "5"),)):
+        for seed in (1, 2, 3):
+            buffer = io.StringIO()
+            scenario = load_scenario(RCRS_MAPS / "test", overrides=dict(overrides))
+            RescueEnv(scenario, cycles=2, log=buffer).run(seed=seed)
+            lines = [json.loads(line) for line in buffer.getvalue().splitlines()]
+            kinds = {row[0]: row[1] for row in lines[0]["humans"]}
+            in_log = sum(1 for row in lines[2]["humans"] if kinds[row[0]] == "civilian" and row[6] > 0)
+            row = run_one(RunSpec(str(RCRS_MAPS / "test"), "null", 0, overrides, cycles=2, seed=seed))
+            assert scenario_info(scenario, seed)["buried_civilians"] == row["buried_civilians"] == in_log
+            counts[overrides, seed] = in_log
+    fixed = [counts[k] for k in counts if k[0]]
+    assert len(set(fixed)) == 1  # the earthquake held fixed: the same burials whatever the seed
+    assert len({counts[k] for k in counts if not k[0]} | set(fixed)) > 1  # and the counts are not all equal anyway
