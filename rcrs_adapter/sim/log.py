@@ -283,15 +283,18 @@ def load_logged_scenario(
         else:
             problems.append(f"it is no longer at {source['scenario']} (relative to {whence})")
     folder = _by_name(name, search)
+    at = recorded("scenario")
+    if folder is not None and at is not None and at.resolve().is_relative_to(folder.resolve()):
+        folder = None  # the very folder the header names: already tried
     if folder is not None:
         loaded, changed = finish(load_scenario(folder))
         if not changed:
             return loaded, []
         problems.append(f"the folder {folder} holds other files ({' and '.join(changed)} differ)")
-    elif not source:
+    elif not problems:
         places = ", ".join(str(root) for root in search) or "nowhere"
-        problems.append(f"the log does not say where it is (written before logs did) and no folder of that name "
-                        f"is in {places}")
+        why = " (written before logs did)" if not source else ""
+        problems.append(f"the log does not say where it is{why} and no folder of that name is in {places}")
     raise ScenarioError(f"the run's scenario {name!r}: {'; '.join(problems)}: give it with --scenario DIR "
                         "(and --map/--config if the run had them)", file=log_path)
 

@@ -230,3 +230,26 @@ def test_render_of_a_log_needs_no_scenario_and_draws_the_runs_earthquake(logged_
     assert collapsed != plain
     assert main(["render", "-o", "map.svg"]) == 2
     assert "give SCENARIO, or --log" in capsys.readouterr().err
+
+
+def test_replay_of_a_run_given_map_and_config_apart(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A run made from a scenario.xml with --map and --config (as the calibration
+    runs are) replays without any of them: the header holds all three paths."""
+    import shutil
+
+    from tests.conftest import RCRS_MAPS
+
+    (tmp_path / "calib").mkdir()
+    shutil.copy(RCRS_MAPS / "test" / "map" / "scenario.xml", tmp_path / "calib" / "scenario.xml")
+    shutil.copytree(RCRS_MAPS / "test", tmp_path / "maps" / "test")
+    log = tmp_path / "logs" / "run.jsonl"
+    log.parent.mkdir()
+    assert main(["run", str(tmp_path / "calib" / "scenario.xml"), "--map", str(tmp_path / "maps" / "test" / "map"),
+                 "--config", str(tmp_path / "maps" / "test" / "config"), "--agents", "null", "--cycles", "2",
+                 "--log", str(log)]) == 0
+    source = json.loads(log.read_text().splitlines()[0])["source"]
+    assert (source["scenario"], source["map"], source["config"]) == (
+        "../calib/scenario.xml", "../maps/test/map/map.gml", "../maps/test/config")
+    monkeypatch.chdir(tmp_path / "maps")
+    assert main(["replay", str(log), "-o", str(tmp_path / "r.html")]) == 0
+    assert embedded((tmp_path / "r.html").read_text())["meta"]["scenario"] == "calib"
