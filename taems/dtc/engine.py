@@ -265,7 +265,11 @@ class _State:
         if not kids or not self.live[node]:
             z = np.zeros(self.size)
             return z, np.full(self.size, np.inf), z, np.zeros(self.size, dtype=bool)
-        states = [self.node_state(c, t) for c in kids]
+        return self._combine_kids(node, [self.node_state(c, t) for c in kids])
+
+    def _combine_kids(self, node: int, states: list) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
+        """(quality, start, finish, ran) of task ``node`` from its children's."""
+        p = self.p
         q = np.array([s[0] * w for s, w in zip(states, p.child_weights[node])])
         st = np.array([s[1] for s in states])
         fi = np.array([s[2] for s in states])
@@ -676,11 +680,15 @@ class _MergedState(_State):
     def __init__(self, problem: Problem, plan_methods: set[int], size: int) -> None:
         super().__init__(problem, plan_methods, size)
         self.folded: dict[int, list] = {}  # node -> [q, start, finish, ran, complete]
+        self.neutral: dict[int, NDArray[np.bool_]] = {}  # task -> (children, S): combined into another
 
     def node_state(self, node: int, t: Array | float) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
         f = self.folded.get(node)
         if f is None:
-            return super().node_state(node, t)
+            neutral = self.neutral.get(node)
+            if neutral is None or not self.live[node]:
+                return super().node_state(node, t)
+            return self._combine_kids(node, _neutralise(self.p.qaf[node], [self.node_state(c, t) for c in self.p.children[node]], neutral))
         comp = f[4]
         if comp.all():
             return f[0], f[1], f[2], f[3]
@@ -688,6 +696,26 @@ class _MergedState(_State):
         if not comp.any():
             return got
         return tuple(np.where(comp, x, y) for x, y in zip(f[:4], got))  # type: ignore[return-value]
+
+
+#: QAFs whose children, once done, can be combined into one of them (``_combine``).
+_DECOMPOSABLE = {"q_min": np.minimum, "q_max": np.maximum, "q_sum": np.add,
+                 "q_seq_min": np.minimum, "q_seq_max": np.maximum, "q_seq_sum": np.add}
+
+
+def _neutralise(qaf: str, states: list, neutral: NDArray[np.bool_]) -> list:
+    """Children's states with the ones combined into another replaced by the QAF's
+    identity (for ``q_seq_*`` they count as having run, in order)."""
+    ident = np.inf if qaf in ("q_min", "q_seq_min") else 0.0
+    seq = qaf in qafs.SEQUENCE
+    out = []
+    for i, (q, s, f, r) in enumerate(states):
+        n = neutral[i]
+        if n.any():
+            q = np.where(n, ident, q)
+            r = np.where(n, seq, r)
+        out.append((q, s, f, r))
+    return out
 
 
 @dataclass(frozen=True)
@@ -701,7 +729,9 @@ class _MergePlan:
     need_start: frozenset[int]  # nodes whose start / finish / ran the QAFs above read
     need_finish: frozenset[int]
     need_ran: frozenset[int]
+    quality_unread: frozenset[int]  # children of a q_seq_last task but its last: only "ran" counts
     folds: tuple[tuple[int, tuple[int, ...]], ...]  # foldable task, methods to wait for (bottom-up)
+    combines: tuple[int, ...]  # tasks whose done children combine into one (``_combine``)
     parents: dict[int, tuple[int, ...]]
     supports: dict[int, tuple[Array, Array, Array, Array]]
 
@@ -710,13 +740,17 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
     p = problem
     plan = {k for seq in sequences for k in seq}
     readers: dict[int, set[int]] = {k: set() for k in plan}
+    agent_of = {k: a for a, seq in enumerate(sequences) for k in seq}
     for k in plan:
         m = p.methods[k]
         for e in m.gates + m.effects:
             for j in plan.intersection(p.under[e.source]) if e.source >= 0 else ():
                 readers[j].add(k)
         for j in plan.intersection(m.after):
-            readers[j].add(k)
+            # an earlier method of the same agent has finished by the time k could
+            # start (its agent is free no earlier): no need to remember when
+            if agent_of[j] != agent_of[k]:
+                readers[j].add(k)
     parents: dict[int, list[int]] = {}
     for n, kids in enumerate(p.children):
         for c in kids:
@@ -738,17 +772,29 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
 
     for n in range(len(p.labels)):
         visit(n)
-    for n in order:  # parents first
-        for q in parents.get(n, ()):
-            kids = p.children[q]
-            name = p.qaf[q]
-            seq = name in qafs.SEQUENCE and len(kids) > 1
-            if q in need_s or name == "q_sync_sum" or (seq and kids.index(n) > 0):
-                need_s.add(n)
-            if q in need_f or name == "q_last" or (seq and kids.index(n) < len(kids) - 1):
-                need_f.add(n)
-            if q in need_r or q in need_s or q in need_f or name in qafs.ORDER_SENSITIVE:
-                need_r.add(n)
+    changed = True
+    while changed:  # parents first; repeated until nothing changes (shared subtasks)
+        changed = False
+        for n in order:
+            for q in parents.get(n, ()):
+                kids = p.children[q]
+                name = p.qaf[q]
+                # the engine starts a q_seq_* child's methods after every earlier child's
+                # methods are done (``MethodInfo.after``), so the order check holds on
+                # true times when the children share no method, and on canonical
+                # (zero) times; the children keep both times or neither
+                seq = name in qafs.SEQUENCE and len(kids) > 1
+                if seq and _disjoint(p, kids, plan):
+                    timed = q in need_s or q in need_f or any(c in need_s or c in need_f for c in kids)
+                    s_, f_ = timed, timed
+                else:
+                    s_ = q in need_s or name == "q_sync_sum" or (seq and kids.index(n) > 0)
+                    f_ = q in need_f or name == "q_last" or (seq and kids.index(n) < len(kids) - 1)
+                r_ = q in need_r or q in need_s or q in need_f or name in qafs.ORDER_SENSITIVE
+                for flag, into in ((s_, need_s), (f_, need_f), (r_, need_r)):
+                    if flag and n not in into:
+                        into.add(n)
+                        changed = True
     height: dict[int, int] = {}
 
     def h(n: int) -> int:
@@ -762,16 +808,38 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
         if below:
             wait = set(below).union(*(readers[k] for k in below))
             folds.append((n, tuple(sorted(wait))))
+    quality_unread = frozenset(
+        c for c, ps in parents.items()
+        if len(ps) == 1 and p.qaf[ps[0]] == "q_seq_last" and c != p.children[ps[0]][-1] and c in need_r
+    )
+    combines = tuple(
+        n for n, _ in folds
+        if p.qaf[n] in _DECOMPOSABLE and all(w == 1 for w in p.child_weights[n]) and len(p.children[n]) > 1
+        and (p.qaf[n] not in qafs.SEQUENCE
+             or (_disjoint(p, p.children[n], plan) and not {n} & (need_s | need_f | need_r)))
+    )
     return _MergePlan(
         agent={k: a for a, seq in enumerate(sequences) for k in seq},
         position={k: i for seq in sequences for i, k in enumerate(seq)},
         length=tuple(len(seq) for seq in sequences),
         readers={k: tuple(sorted(v)) for k, v in readers.items()},
         need_start=frozenset(need_s), need_finish=frozenset(need_f), need_ran=frozenset(need_r),
+        quality_unread=quality_unread,
         folds=tuple(folds),
+        combines=combines,
         parents={n: tuple(v) for n, v in parents.items()},
         supports={k: _merged_support(problem, k) for k in plan},
     )
+
+
+def _disjoint(problem: Problem, nodes: Sequence[int], plan: set[int]) -> bool:
+    seen: set[int] = set()
+    for n in nodes:
+        here = plan.intersection(problem.under[n])
+        if seen & here:
+            return False
+        seen |= here
+    return True
 
 
 def _merged_support(problem: Problem, k: int) -> tuple[Array, Array, Array, Array]:
@@ -802,11 +870,13 @@ class _Carried:
     cost: Array
     arrays: dict[str, NDArray]
     folded: dict[int, list]
+    neutral: dict[int, NDArray[np.bool_]]
 
     def take(self, cols: NDArray[np.int64]) -> "_Carried":
         return _Carried(self.weight[cols], self.ptr[:, cols], self.free[:, cols], self.makespan[cols],
                         self.cost[cols], {n: a[:, cols] for n, a in self.arrays.items()},
-                        {n: [x[cols] for x in f] for n, f in self.folded.items()})
+                        {n: [x[cols] for x in f] for n, f in self.folded.items()},
+                        {n: a[:, cols] for n, a in self.neutral.items()})
 
 
 def execute_merged(problem: Problem, sequences: Sequence[Sequence[int]], *, limit: int = MERGE_LIMIT) -> Merged | None:
@@ -826,7 +896,8 @@ def execute_merged(problem: Problem, sequences: Sequence[Sequence[int]], *, limi
     seqs = [np.array(list(seq) + [-1], dtype=np.int64) for seq in sequences]
     cur = _Carried(np.ones(1), np.zeros((A, 1), dtype=np.int64), np.zeros((A, 1)), np.zeros(1), np.zeros(1),
                    {name: np.zeros((P, 1), dtype=bool if name == "ran" else np.float64)
-                    for name in ("ran", "start", "finish", "quality")}, {})
+                    for name in ("ran", "start", "finish", "quality")}, {},
+                   {n: np.zeros((len(problem.children[n]), 1), dtype=bool) for n in mp.combines})
     sums = {name: dict.fromkeys(ms, 0.0) for name in ("start", "finish", "method_quality", "run_probability")}
     M = len(problem.methods)
     size_of = np.zeros(M, dtype=np.int64)
@@ -881,9 +952,11 @@ def execute_merged(problem: Problem, sequences: Sequence[Sequence[int]], *, limi
             cur.makespan = np.where(ran, np.maximum(cur.makespan, arr["finish"][i]), cur.makespan)
             cur.cost = cur.cost + np.where(ran, arr["cost"][i], 0.0)
         cur.arrays = {name: arr[name] for name in cur.arrays}
+        cur.folded = st.folded  # one copy from here on: the steps below update it in place
+        _canon_methods(problem, mp, cur, rows)
+        _combine(problem, st, mp, cur, rows)
         _fold(st, mp, cur.ptr)
-        cur.folded = st.folded
-        _forget(problem, mp, cur, rows)
+        _absorb(problem, mp, cur, rows)
         cur = _merge(cur)
     st = _rebuild(problem, plan, mp, cur, rows)
     root_q = np.asarray(st.node_state(problem.root_index, np.inf)[0], dtype=np.float64) + np.zeros(cur.weight.size)
@@ -911,6 +984,7 @@ def _rebuild(problem: Problem, plan: set[int], mp: _MergePlan, cur: _Carried, ro
     for k, i in rows.items():
         st.arrays["processed"][i] = _processed(mp, cur.ptr, k)
     st.folded = {n: list(f) for n, f in cur.folded.items()}
+    st.neutral = cur.neutral
     return st
 
 
@@ -930,19 +1004,110 @@ def _fold(st: _MergedState, mp: _MergePlan, ptr: NDArray[np.int64]) -> None:
         if new.any():
             st.folded.pop(n, None)
             got = st.node_state(n, np.inf)
-            vals = [np.where(new, np.asarray(g) + np.zeros(S, dtype=np.asarray(g).dtype), o) for g, o in zip(got, old[:4])]
-            old = vals + [comp]
+            got = _canon(mp, n, [np.asarray(g) + np.zeros(S, dtype=np.asarray(g).dtype) for g in got])
+            old = [np.where(new, g, o) for g, o in zip(got, old[:4])] + [comp]
         st.folded[n] = old
 
 
-def _forget(problem: Problem, mp: _MergePlan, cur: _Carried, rows: dict[int, int]) -> None:
-    """Reset what nothing reads any more to canonical values, so equal futures merge."""
+def _canon(mp: _MergePlan, node: int, vals: list) -> list:
+    """``vals`` (quality, start, finish, ran of ``node``) with what the QAFs above do
+    not read reset: start and finish to 0, ran to quality > 0."""
+    vals = list(vals)
+    if node not in mp.need_start:
+        vals[1] = np.zeros_like(vals[1])
+    if node not in mp.need_finish:
+        vals[2] = np.zeros_like(vals[2])
+    if node in mp.quality_unread:
+        vals[0] = np.zeros_like(vals[0])
+    elif node not in mp.need_ran and node not in mp.need_start and node not in mp.need_finish:
+        vals[3] = np.asarray(vals[0]) > 0
+    return vals
+
+
+def _canon_methods(problem: Problem, mp: _MergePlan, cur: _Carried, rows: dict[int, int]) -> None:
+    """Reset the times of methods nothing reads any more (before folding, so a QAF
+    compares either true times or canonical ones, never a mixture)."""
+    arr = cur.arrays
+    for k, i in rows.items():
+        vals = [arr["quality"][i], arr["start"][i], arr["finish"][i], arr["ran"][i]]
+        fixed = _canon(mp, problem.methods[k].node, vals)
+        if mp.readers[k]:  # read methods keep their times until every reader started
+            free_now = _all_processed(mp, cur.ptr, mp.readers[k])
+            fixed = [np.where(free_now, x, y) for x, y in zip(fixed, vals)]
+        arr["quality"][i], arr["start"][i], arr["finish"][i], arr["ran"][i] = fixed
+    # an agent that is done no longer has a free time that matters
+    for a, n in enumerate(mp.length):
+        cur.free[a] = np.where(cur.ptr[a] >= n, 0.0, cur.free[a])
+
+
+def _combine(problem: Problem, st: _MergedState, mp: _MergePlan, cur: _Carried, rows: dict[int, int]) -> None:
+    """Where two or more children of a ``_DECOMPOSABLE`` task are done (and unread),
+    put their combined state in the first of them and make the others neutral
+    (:func:`_neutralise`): the task's quality is unchanged, the state smaller."""
     p = problem
-    ptr = cur.ptr
+    S = cur.weight.size
+    arr = cur.arrays
+    for n in mp.combines:
+        kids = p.children[n]
+        neutral = cur.neutral[n]
+        done_n = cur.folded[n][4] if n in cur.folded else np.zeros(S, dtype=bool)
+        comp = np.zeros((len(kids), S), dtype=bool)
+        for i, c in enumerate(kids):
+            if p.is_method[c]:
+                k = p.method_of_node[c]
+                if k in rows:
+                    comp[i] = _processed(mp, cur.ptr, k) & _all_processed(mp, cur.ptr, mp.readers[k])
+            elif c in cur.folded:
+                comp[i] = cur.folded[c][4]
+        comp &= ~neutral & ~done_n
+        multi = comp.sum(axis=0) >= 2
+        if not multi.any():
+            continue
+        states = [st.node_state(c, np.inf) if comp[i].any() else None for i, c in enumerate(kids)]
+        op = _DECOMPOSABLE[p.qaf[n]]
+        seq = p.qaf[n] in qafs.SEQUENCE
+        q = s0 = f0 = r = None
+        for i, x in enumerate(states):
+            if x is None:
+                continue
+            c = comp[i]
+            xq, xs, xf, xr = (np.asarray(v) + np.zeros(S, dtype=np.asarray(v).dtype) for v in x)
+            if q is None:
+                q, s0, f0 = np.where(c, xq, np.nan), np.where(c & xr, xs, np.inf), np.where(c & xr, xf, 0.0)
+                r = np.where(c, xr, seq)
+                continue
+            q = np.where(c, np.where(np.isnan(q), xq, op(q, xq)), q)
+            s0 = np.where(c & xr, np.minimum(s0, xs), s0)
+            f0 = np.where(c & xr, np.maximum(f0, xf), f0)
+            r = np.where(c, (r & xr) if seq else (r | xr), r)
+        if seq:
+            q = np.where(r, q, 0.0)
+        s0 = np.where(r & np.isfinite(s0), s0, 0.0)
+        slot = np.argmax(comp, axis=0)
+        for i, c in enumerate(kids):
+            sel = multi & (slot == i)
+            gone = multi & comp[i] & (slot != i)
+            if not (sel.any() or gone.any()):
+                continue
+            vals = [np.where(sel, q, 0.0), np.where(sel, s0, 0.0), np.where(sel, f0, 0.0), sel & r]
+            vals = _canon(mp, c, vals)
+            keep = ~(sel | gone)
+            if p.is_method[c]:
+                j = rows[p.method_of_node[c]]
+                for name, v in zip(("quality", "start", "finish", "ran"), vals):
+                    arr[name][j] = np.where(keep, arr[name][j], v)
+            else:
+                f = cur.folded[c]
+                f[:4] = [np.where(keep, o, v) for o, v in zip(f[:4], vals)]
+            neutral[i] |= gone
+        st.neutral = cur.neutral
+
+
+def _absorb(problem: Problem, mp: _MergePlan, cur: _Carried, rows: dict[int, int]) -> None:
+    """Forget the methods and folded tasks whose every parent is folded and done."""
     done_fold = {n: f[4] for n, f in cur.folded.items()}
 
     def absorbed(node: int) -> NDArray[np.bool_] | None:
-        """Where every parent of ``node`` is a folded task that is complete."""
         out = None
         for q in mp.parents.get(node, ()):
             c = done_fold.get(q)
@@ -951,40 +1116,20 @@ def _forget(problem: Problem, mp: _MergePlan, cur: _Carried, rows: dict[int, int
             out = c if out is None else out & c
         return out
 
-    def canon(node: int, vals: list) -> None:  # vals: quality, start, finish, ran
-        if node not in mp.need_start:
-            vals[1] = np.zeros_like(vals[1])
-        if node not in mp.need_finish:
-            vals[2] = np.zeros_like(vals[2])
-        if not ({node} & (mp.need_ran | mp.need_start | mp.need_finish)):
-            vals[3] = vals[0] > 0
-
+    for n, a in cur.neutral.items():
+        done = done_fold.get(n)
+        if done is not None and done.any():
+            cur.neutral[n] = a & ~done
     for n, f in cur.folded.items():
-        vals = f[:4]
-        canon(n, vals)
         gone = absorbed(n)
         if gone is not None and gone.any():
-            vals = [np.where(gone, np.zeros_like(x), x) for x in vals]
-        f[:4] = vals
+            f[:4] = [np.where(gone, np.zeros_like(x), x) for x in f[:4]]
     arr = cur.arrays
     for k, i in rows.items():
-        node = p.methods[k].node
-        free_now = _all_processed(mp, ptr, mp.readers[k]) & _processed(mp, ptr, k)
-        vals = [arr["quality"][i], arr["start"][i], arr["finish"][i], arr["ran"][i]]
-        fixed = list(vals)
-        canon(node, fixed)
-        if k in mp.readers and mp.readers[k]:
-            # read methods keep their finish (activation) until every reader started
-            fixed[2] = np.where(free_now, fixed[2], vals[2])
-            fixed[3] = np.where(free_now, fixed[3], vals[3])
-        gone = absorbed(node)
-        if gone is not None:
-            gone = gone & free_now
-            fixed = [np.where(gone, np.zeros_like(x), x) for x in fixed]
-        arr["quality"][i], arr["start"][i], arr["finish"][i], arr["ran"][i] = fixed
-    # an agent that is done no longer has a free time that matters
-    for a, n in enumerate(mp.length):
-        cur.free[a] = np.where(ptr[a] >= n, 0.0, cur.free[a])
+        gone = absorbed(problem.methods[k].node)
+        if gone is not None and gone.any():
+            for name in ("quality", "start", "finish", "ran"):
+                arr[name][i] = np.where(gone, np.zeros_like(arr[name][i]), arr[name][i])
 
 
 def _merge(cur: _Carried) -> _Carried:
@@ -993,6 +1138,7 @@ def _merge(cur: _Carried) -> _Carried:
     parts += [a.astype(np.float64) for a in cur.arrays.values()]
     for n in sorted(cur.folded):
         parts += [np.asarray(x, dtype=np.float64)[None] for x in cur.folded[n]]
+    parts += [cur.neutral[n].astype(np.float64) for n in sorted(cur.neutral)]
     key = np.round(np.concatenate(parts, axis=0), 9) + 0.0
     key = key[key.min(axis=1) != key.max(axis=1)]
     S = cur.weight.size

@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from taems.dtc import schedule, simulate
+from taems.dtc import engine, schedule, simulate
+from taems.dtc.problem import VIRTUAL_ROOT, compile_problem
 from taems.errors import NoFeasibleSchedule
 from tests.dtc.gen import random_structure
 
@@ -31,46 +32,73 @@ def generated(count: int, first_seed: int = 0):
     return out
 
 
-def disagreements(structure, sched, seed):
-    r = simulate(sched, structure, rng=np.random.default_rng(seed), runs=RUNS)
+def off_band(analytic, r) -> list[tuple[str, float, float, float]]:
+    """The expected (Q, D, C) of ``analytic`` that miss simulation ``r``'s band
+    max(4 SE, 0.5%), as (name, analytic, simulated, SE)."""
     bad = []
-    for name, analytic, mc, se in (
-        ("quality", sched.expected_quality, r.expected_quality, r.se_quality),
-        ("duration", sched.expected_duration, r.expected_duration, r.se_duration),
-        ("cost", sched.expected_cost, r.expected_cost, r.se_cost),
+    for name, a, mc, se in zip(
+        ("quality", "duration", "cost"),
+        analytic,
+        (r.expected_quality, r.expected_duration, r.expected_cost),
+        (r.se_quality, r.se_duration, r.se_cost),
     ):
-        if abs(analytic - mc) > max(4 * se, 0.005 * abs(mc)) + 1e-12:
-            bad.append((name, analytic, mc, se))
+        if abs(a - mc) > max(4 * se, 0.005 * abs(mc)) + 1e-12:
+            bad.append((name, a, mc, se))
     return bad
 
 
-def check(count: int):
-    exact_bad, approx_bad, n_exact, n_approx = [], [], 0, 0
+def disagreements(structure, sched, seed):
+    r = simulate(sched, structure, rng=np.random.default_rng(seed), runs=RUNS)
+    return off_band((sched.expected_quality, sched.expected_duration, sched.expected_cost), r)
+
+
+def merged_evaluation(structure, sched, limit: int):
+    """The engine's merged exact evaluation of ``sched``'s plan (None beyond ``limit``)."""
+    root = None if sched.root in ("", VIRTUAL_ROOT) else sched.root
+    p = compile_problem(structure, root=root)
+    plan = tuple(tuple(p.method_index[m] for m in seq) for seq in sched.sequences)
+    return engine.execute_merged(p, plan, limit=limit)
+
+
+def check(count: int, limit: int = engine.FINAL_MERGE_LIMIT):
+    """Enumerated schedules and merged re-evaluations (exact) that disagree with the
+    simulation, and the propagated ones left that the merged evaluation cannot reach."""
+    exact_bad, n_exact, merged_bad, n_merged, approx = [], 0, [], 0, []
     for seed, s, best in generated(count):
-        bad = disagreements(s, best, seed)
         if dict(best.details)["exact"]:
             n_exact += 1
-            exact_bad += [(seed, b) for b in bad]
-        else:
-            n_approx += 1
-            approx_bad += [(seed, b) for b in bad]
-    return n_exact, exact_bad, n_approx, approx_bad
+            exact_bad += [(seed, b) for b in disagreements(s, best, seed)]
+            continue
+        m = merged_evaluation(s, best, limit)
+        if m is None:
+            approx.append(seed)
+            continue
+        n_merged += 1
+        r = simulate(best, s, rng=np.random.default_rng(seed), runs=RUNS)
+        merged_bad += [(seed, b) for b in off_band((m.mean(m.quality), m.mean(m.duration), m.mean(m.cost)), r)]
+    return n_exact, exact_bad, n_merged, merged_bad, approx
 
 
 def test_montecarlo_agrees_sample():
-    n_exact, exact_bad, n_approx, approx_bad = check(8)
-    assert n_exact >= 5
+    # 20 structures, among them seed 21, whose outcome space is too large to
+    # enumerate but which the merged evaluation reaches
+    n_exact, exact_bad, n_merged, merged_bad, approx = check(20)
+    assert n_exact >= 12
     assert exact_bad == []
+    assert n_merged >= 1 and merged_bad == []
 
 
 @pytest.mark.slow
 def test_montecarlo_agrees_full():
-    n_exact, exact_bad, n_approx, approx_bad = check(60)
+    n_exact, exact_bad, n_merged, merged_bad, approx = check(60)
     assert n_exact >= 50 and exact_bad == []
-    # propagated (independence) evaluations miss the 0.5% band on some structures
-    # (docs/perf/dtc.md); they must stay within 15% of the simulation
-    for seed, (name, analytic, mc, se) in approx_bad:
-        assert abs(analytic - mc) <= 0.15 * abs(mc) + 4 * se, (seed, name, analytic, mc)
+    assert merged_bad == []
+    # the rest (docs/perf/dtc-montecarlo.md) are evaluated under independence; they
+    # must at least stay within 15% of the simulation
+    for seed, s, best in generated(60):
+        if seed in approx:
+            for name, analytic, mc, se in disagreements(s, best, seed):
+                assert abs(analytic - mc) <= 0.15 * abs(mc) + 4 * se, (seed, name, analytic, mc)
 
 
 def test_simulate_is_deterministic_with_a_seed():
