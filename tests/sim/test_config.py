@@ -280,12 +280,17 @@ def _log_of_run(folder: Path, agents: str, *, config: Config | None = None, agen
 def test_a_key_left_out_reads_as_its_registered_default(rcrs_maps_dir: Path) -> None:
     """Every module falls back to the registry's default, not a value of its own:
     a run with no config at all equals the run with every registered default
-    written out, and agents that see no config play as those that see it."""
+    written out, and agents (the default team, the modeled one) that see no
+    config play as those that see it."""
     test_map = rcrs_maps_dir / "test"
     spelled_out = Config(Config().as_strings())
     assert len(spelled_out) > 250
     assert _log_of_run(test_map, "default", config=Config()) == _log_of_run(test_map, "default", config=spelled_out)
     assert _log_of_run(test_map, "default", agent_config={}) == _log_of_run(test_map, "default")
+    from tests.conftest import EXAMPLES
+
+    score_3 = EXAMPLES / "scenarios" / "score-3"
+    assert _log_of_run(score_3, "modeled", agent_config={}) == _log_of_run(score_3, "modeled")
 
 
 def test_a_channel_a_preset_leaves_out_takes_the_pattern_defaults() -> None:
