@@ -38,7 +38,7 @@ from rcrs_adapter.kernel.rcrs_pb2 import MessageProto
 from rcrs_adapter.kernel.translate import Perceiver, static_map_from_entities, to_kernel_command
 from rcrs_adapter.kernel.urns import AGENT_TYPES, ENTITY_KINDS, HUMAN_ENTITIES, Control, Entity, urn_name
 from rcrs_adapter.sim.api import Agent, AgentFactory, Command, Observation, StaticMap
-from rcrs_adapter.sim.kernel import cfg_int
+from rcrs_adapter.sim.kernel import cfg_int, registered_default
 from rcrs_adapter.sim.scenario import random_stream
 
 __all__ = [
@@ -242,7 +242,7 @@ def _start_session(sock: socket.socket, reply: m.KAConnectOK, static_map: Static
     if entity is None or entity.urn not in ENTITY_KINDS:
         raise ProtocolError(f"KAConnectOK grants entity {agent_id}, which is no human among the entities it sent")
     kind = ENTITY_KINDS[Entity(entity.urn)]
-    seed = options.seed if options.seed is not None else cfg_int(static_map.config, "random.seed", 1)
+    seed = options.seed if options.seed is not None else cfg_int(static_map.config, "random.seed", registered_default("random.seed"))
     try:
         agent = factory(agent_id, kind, static_map, agent_seed(seed, agent_id))
     except Exception as error:  # the agent set is bad input: say which agent, no traceback
