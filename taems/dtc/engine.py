@@ -202,22 +202,41 @@ class _State:
             setattr(self, name, _Rows(arr, self.index))
         self.size = size
         self.live = [bool(plan_methods.intersection(u)) for u in problem.under]
+        self._below: dict[int, list[int]] = {}
+        self._const: dict[str, NDArray] = {}
+
+    def const(self, name: str) -> NDArray:
+        """A shared read-only array over the scenarios: ``zeros``, ``infs`` or ``false``."""
+        got = self._const.get(name)
+        if got is None:
+            got = {"zeros": np.zeros, "infs": lambda n: np.full(n, np.inf),
+                   "false": lambda n: np.zeros(n, dtype=bool)}[name](self.size)
+            got.setflags(write=False)
+            self._const[name] = got
+        return got
+
+    def below(self, node: int) -> list[int]:
+        """The plan's methods at or below ``node`` (none for ``node`` < 0)."""
+        got = self._below.get(node)
+        if got is None:
+            got = self._below[node] = [k for k in self.p.under[node] if k in self.in_plan] if node >= 0 else []
+        return got
 
     # -- activation of an NLE source -------------------------------------------------
     def activation(self, node: int) -> Array:
         """Time at which ``node`` first had quality > 0, as far as known (inf if not yet)."""
         p = self.p
         if node < 0:
-            return np.full(self.size, np.inf)
+            return self.const("infs")
         if p.is_method[node]:
             k = p.method_of_node[node]
             if k < 0 or k not in self.in_plan:
-                return np.full(self.size, np.inf)
+                return self.const("infs")
             ok = self.ran[k] & (self.quality[k] > 0)
             return np.where(ok, self.finish[k], np.inf)
         kids = [c for c, w in zip(p.children[node], p.child_weights[node]) if w > 0]
         if not kids:
-            return np.full(self.size, np.inf)
+            return self.const("infs")
         acts = np.array([self.activation(c) for c in kids])
         kind = qafs.combination_kind(p.qaf[node])
         if kind == "and":
@@ -231,15 +250,14 @@ class _State:
     def never_active(self, node: int) -> NDArray[np.bool_]:
         """True where ``node`` can no longer get quality: everything below it that is
         in the plan has been processed and none of it made it active."""
-        p = self.p
-        methods = [k for k in p.under[node] if k in self.in_plan] if node >= 0 else []
+        methods = self.below(node)
         if not methods:
             return np.ones(self.size, dtype=bool)
         done = self.processed[methods].all(axis=0)
         return done & ~np.isfinite(self.activation(node))
 
     def known_until(self, node: int) -> Array:
-        methods = [k for k in self.p.under[node] if k in self.in_plan] if node >= 0 else []
+        methods = self.below(node)
         if not methods:
             return np.zeros(self.size)
         f = np.where(self.processed[methods], self.finish[methods], 0.0)
@@ -252,9 +270,11 @@ class _State:
         if p.is_method[node]:
             k = p.method_of_node[node]
             if k < 0 or k not in self.in_plan:
-                z = np.zeros(self.size)
-                return z, np.full(self.size, np.inf), np.zeros(self.size), np.zeros(self.size, dtype=bool)
-            done = self.ran[k] & (self.finish[k] <= np.asarray(t) + _EPS)
+                return self.const("zeros"), self.const("infs"), self.const("zeros"), self.const("false")
+            if isinstance(t, float) and t == np.inf:  # everything that ran has finished
+                done = self.ran[k]
+            else:
+                done = self.ran[k] & (self.finish[k] <= np.asarray(t) + _EPS)
             return (
                 np.where(done, self.quality[k], 0.0),
                 np.where(done, self.start[k], np.inf),
@@ -263,8 +283,7 @@ class _State:
             )
         kids = p.children[node]
         if not kids or not self.live[node]:
-            z = np.zeros(self.size)
-            return z, np.full(self.size, np.inf), z, np.zeros(self.size, dtype=bool)
+            return self.const("zeros"), self.const("infs"), self.const("zeros"), self.const("false")
         return self._combine_kids(node, [self.node_state(c, t) for c in kids])
 
     def _combine_kids(self, node: int, states: list) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
@@ -319,7 +338,7 @@ def execute_vectorised(problem: Problem, sequences: Sequence[Sequence[int]], sce
         if step is None:
             break
         _advance(problem, st, scen, step, ptr, free)
-    root_q = st.node_state(problem.root_index, np.inf)[0]
+    root_q = np.array(st.node_state(problem.root_index, np.inf)[0], dtype=np.float64)
     arr = st.arrays
     if plan:
         makespan = np.where(arr["ran"], arr["finish"], 0.0).max(axis=0)
@@ -362,10 +381,11 @@ def _choose(
     skip = np.zeros((A, S), dtype=bool)
     nxt = np.stack([seqs[a][ptr[a]] for a in range(A)]) if A else np.zeros((0, S), dtype=np.int64)
     for a in range(A):
-        for k in _distinct(nxt[a]):
+        ks = _distinct(nxt[a])
+        for k in ks:
             if k < 0:
                 continue
-            mask = nxt[a] == k
+            mask = None if len(ks) == 1 else nxt[a] == k
             m = problem.methods[k]
             t = np.maximum(free[a], m.est)
             never = np.zeros(S, dtype=bool)
@@ -376,14 +396,19 @@ def _choose(
                 act = st.activation(g.source)
                 t = np.maximum(t, act + _value(scen, (k, j, "delay"), g.delay))
                 nv = st.never_active(g.source)
-                never |= nv
-                until = np.maximum(until, np.where(nv, st.known_until(g.source), 0.0))
+                if nv.any():
+                    never |= nv
+                    until = np.maximum(until, np.where(nv, st.known_until(g.source), 0.0))
             for j in m.after:
                 if j in plan:
                     t = np.maximum(t, np.where(st.processed[j], st.finish[j], np.inf))
             c = np.where(never, until, t)
-            cand[a] = np.where(mask, c, cand[a])
-            skip[a] = np.where(mask, never, skip[a])
+            if mask is None:  # every scenario's next method is k
+                cand[a] = c
+                skip[a] = never
+            else:
+                cand[a] = np.where(mask, c, cand[a])
+                skip[a] = np.where(mask, never, skip[a])
     pending = nxt >= 0
     if not pending.any():
         return None
@@ -405,20 +430,22 @@ def _advance(problem: Problem, st: _State, scen: Scenarios, step: _Step, ptr: ND
         chosen_a = step.active & (step.best == a)
         if not chosen_a.any():
             continue
-        for k in _distinct(step.nxt[a][chosen_a]):
-            mask = chosen_a & (step.nxt[a] == k)
+        ks = _distinct(step.nxt[a][chosen_a])
+        for k in ks:
+            mask = chosen_a & (step.nxt[a] == k) if len(ks) > 1 else chosen_a
             _process(problem, st, scen, int(k), mask, step.when, step.skip[a] | step.stuck, free[a])
-            ptr[a] = np.where(mask, ptr[a] + 1, ptr[a])
+            ptr[a] += mask
 
 
 def _distinct(x: NDArray[np.int64]) -> list[int]:
     """The distinct values of ``x``; cheap when they are all the same (the usual case)."""
     if x.size == 0:
         return []
-    lo = int(x.min())
-    if lo == int(x.max()):
+    lo, hi = int(x.min()), int(x.max())
+    if lo == hi:
         return [lo]
-    return [int(v) for v in np.unique(x)]
+    # small non-negative ids (method indexes, -1 for "done"): counting beats sorting
+    return [int(v) + lo for v in np.flatnonzero(np.bincount(x - lo))]
 
 
 def _process(
@@ -434,15 +461,14 @@ def _process(
     """Start (or skip) method ``k`` at ``when`` on the scenarios in ``mask``; ``free``
     (the agent's free time) is updated in place."""
     m = problem.methods[k]
-    S = st.size
-    skipped = skip.copy()
+    skipped = skip
     for j, g in enumerate(m.gates):
         if g.kind == "disables":
             act = st.activation(g.source)
-            skipped |= act + _value(scen, (k, j, "delay"), g.delay) <= when + _EPS
-    q = scen.quality[k].copy()
-    d = scen.duration[k].copy()
-    c = scen.cost[k].copy()
+            skipped = skipped | (act + _value(scen, (k, j, "delay"), g.delay) <= when + _EPS)
+    q = scen.quality[k]
+    d = scen.duration[k]
+    c = scen.cost[k]
     base = len(m.gates)
     for j, e in enumerate(m.effects):
         key = (k, base + j)
@@ -468,7 +494,6 @@ def _process(
     st.quality[k] = np.where(runs, np.where(meets, q, 0.0), st.quality[k])
     st.cost[k] = np.where(runs, c, st.cost[k])
     free[:] = np.where(runs, fin, np.where(sk, when, free))
-    del S
 
 
 # -- one scenario, in plain Python ----------------------------------------------------------
@@ -677,25 +702,43 @@ class Merged:
 class _MergedState(_State):
     """:class:`_State` whose folded tasks report their stored quality where done."""
 
-    def __init__(self, problem: Problem, plan_methods: set[int], size: int) -> None:
+    def __init__(self, problem: Problem, plan_methods: set[int], size: int, ordered: frozenset[int]) -> None:
         super().__init__(problem, plan_methods, size)
+        self.ordered = ordered
         self.folded: dict[int, list] = {}  # node -> [q, start, finish, ran, complete]
         self.neutral: dict[int, NDArray[np.bool_]] = {}  # task -> (children, S): combined into another
 
     def node_state(self, node: int, t: Array | float) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
         f = self.folded.get(node)
-        if f is None:
-            neutral = self.neutral.get(node)
-            if neutral is None or not self.live[node]:
-                return super().node_state(node, t)
-            return self._combine_kids(node, _neutralise(self.p.qaf[node], [self.node_state(c, t) for c in self.p.children[node]], neutral))
-        comp = f[4]
-        if comp.all():
+        if f is not None and f[4].all():
             return f[0], f[1], f[2], f[3]
-        got = super().node_state(node, t)
-        if not comp.any():
+        neutral = self.neutral.get(node)
+        if neutral is not None and self.live[node]:
+            kids = [self.node_state(c, t) for c in self.p.children[node]]
+            got = self._combine_kids(node, _neutralise(self.p.qaf[node], kids, neutral))
+        else:
+            got = super().node_state(node, t)
+        if f is None or not f[4].any():
             return got
-        return tuple(np.where(comp, x, y) for x, y in zip(f[:4], got))  # type: ignore[return-value]
+        return tuple(np.where(f[4], x, y) for x, y in zip(f[:4], got))  # type: ignore[return-value]
+
+    def _combine_kids(self, node: int, states: list) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
+        if node not in self.ordered:
+            return super()._combine_kids(node, states)
+        # q_seq_* whose order holds by construction: its children's times are not compared
+        p = self.p
+        q = np.array([s[0] * w for s, w in zip(states, p.child_weights[node])])
+        rn = np.array([s[3] for s in states])
+        quality = qafs.accumulate(p.qaf[node], q, executed=rn)
+        st = np.array([s[1] for s in states])
+        fi = np.array([s[2] for s in states])
+        anyran = rn.any(axis=0)
+        return (
+            np.asarray(quality),
+            np.where(anyran, np.where(rn, st, np.inf).min(axis=0), np.inf),
+            np.where(anyran, np.where(rn, fi, 0.0).max(axis=0), 0.0),
+            anyran,
+        )
 
 
 #: QAFs whose children, once done, can be combined into one of them (``_combine``).
@@ -730,6 +773,7 @@ class _MergePlan:
     need_finish: frozenset[int]
     need_ran: frozenset[int]
     quality_unread: frozenset[int]  # children of a q_seq_last task but its last: only "ran" counts
+    ordered: frozenset[int]  # q_seq_* tasks whose order check holds by construction
     folds: tuple[tuple[int, tuple[int, ...]], ...]  # foldable task, methods to wait for (bottom-up)
     combines: tuple[int, ...]  # tasks whose done children combine into one (``_combine``)
     parents: dict[int, tuple[int, ...]]
@@ -772,6 +816,8 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
 
     for n in range(len(p.labels)):
         visit(n)
+    ordered = frozenset(n for n in range(len(p.labels))
+                        if p.qaf[n] in qafs.SEQUENCE and _disjoint(p, p.children[n], plan))
     changed = True
     while changed:  # parents first; repeated until nothing changes (shared subtasks)
         changed = False
@@ -780,13 +826,11 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
                 kids = p.children[q]
                 name = p.qaf[q]
                 # the engine starts a q_seq_* child's methods after every earlier child's
-                # methods are done (``MethodInfo.after``), so the order check holds on
-                # true times when the children share no method, and on canonical
-                # (zero) times; the children keep both times or neither
+                # methods are done (``MethodInfo.after``): when the children share no
+                # method the order check cannot fail and is not evaluated (``ordered``)
                 seq = name in qafs.SEQUENCE and len(kids) > 1
-                if seq and _disjoint(p, kids, plan):
-                    timed = q in need_s or q in need_f or any(c in need_s or c in need_f for c in kids)
-                    s_, f_ = timed, timed
+                if q in ordered:
+                    s_, f_ = q in need_s, q in need_f
                 else:
                     s_ = q in need_s or name == "q_sync_sum" or (seq and kids.index(n) > 0)
                     f_ = q in need_f or name == "q_last" or (seq and kids.index(n) < len(kids) - 1)
@@ -816,7 +860,7 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
         n for n, _ in folds
         if p.qaf[n] in _DECOMPOSABLE and all(w == 1 for w in p.child_weights[n]) and len(p.children[n]) > 1
         and (p.qaf[n] not in qafs.SEQUENCE
-             or (_disjoint(p, p.children[n], plan) and not {n} & (need_s | need_f | need_r)))
+             or (n in ordered and not {n} & (need_s | need_f | need_r)))
     )
     return _MergePlan(
         agent={k: a for a, seq in enumerate(sequences) for k in seq},
@@ -825,6 +869,7 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
         readers={k: tuple(sorted(v)) for k, v in readers.items()},
         need_start=frozenset(need_s), need_finish=frozenset(need_f), need_ran=frozenset(need_r),
         quality_unread=quality_unread,
+        ordered=ordered,
         folds=tuple(folds),
         combines=combines,
         parents={n: tuple(v) for n, v in parents.items()},
@@ -978,7 +1023,7 @@ def _all_processed(mp: _MergePlan, ptr: NDArray[np.int64], methods: Sequence[int
 
 
 def _rebuild(problem: Problem, plan: set[int], mp: _MergePlan, cur: _Carried, rows: dict[int, int]) -> _MergedState:
-    st = _MergedState(problem, plan, cur.weight.size)
+    st = _MergedState(problem, plan, cur.weight.size, mp.ordered)
     for name, a in cur.arrays.items():
         st.arrays[name][:] = a
     for k, i in rows.items():

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -43,6 +45,7 @@ def test_point_engine_equals_vectorised_engine(seed, n, agents, windows):
         assert np.allclose(pt.start[:, 0], vec.start[:, i], equal_nan=True)
 
 
+@functools.lru_cache(maxsize=None)
 def _plans(count: int, max_joint: int):
     """Seeded (problem, plan) pairs from the scheduler's top schedules."""
     out = []
@@ -59,7 +62,7 @@ def _plans(count: int, max_joint: int):
         ms = sorted(k for seq in plan for k in seq)
         if engine.joint_size(p, ms, with_cost=False) <= max_joint:
             out.append((seed, p, plan, ms))
-    return out
+    return tuple(out)
 
 
 def test_merged_enumeration_equals_full_enumeration():
