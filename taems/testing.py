@@ -61,7 +61,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from taems.model import QAF_ALIASES, TaskStructure
+from taems.model import QAF_ALIASES, Method, TaskStructure
 from taems.model.qaf import AND_LIKE, SEQUENCE
 
 __all__ = ["Problem", "check_schedule", "schedule_problems", "activation_times", "effective_agent"]
@@ -114,15 +114,16 @@ def activation_times(structure: TaskStructure, finish: Mapping[str, float]) -> d
     """When each task and method is first active (``math.inf`` when never), given the
     finish times of the methods that run."""
     memo: dict[str, float] = {}
+    methods, tasks = structure.methods, structure.tasks  # (each builds a mapping)
 
     def active(label: str, path: frozenset[str] = frozenset()) -> float:
         if label in memo:
             return memo[label]
-        if label in structure.methods:
+        if label in methods:
             t = finish.get(label, math.inf)
-        elif label in structure.tasks and label not in path:
+        elif label in tasks and label not in path:
             kids = [active(k, path | {label}) for k in structure.children(label)]
-            qaf = QAF_ALIASES.get(structure.task(label).qaf, structure.task(label).qaf)
+            qaf = QAF_ALIASES.get(tasks[label].qaf, tasks[label].qaf)
             if not kids:
                 t = math.inf
             elif qaf in AND_LIKE_QAFS:
@@ -134,16 +135,18 @@ def activation_times(structure: TaskStructure, finish: Mapping[str, float]) -> d
         memo[label] = t
         return t
 
-    for label in list(structure.tasks) + list(structure.methods):
+    for label in list(tasks) + list(methods):
         active(label)
     return memo
 
 
 def _covers(structure: TaskStructure, target: str) -> tuple[str, ...]:
     """The methods an NLE on ``target`` applies to (SPEC 1.3: every method below it)."""
-    if target in structure.methods:
+    if target not in structure:
+        return ()
+    if isinstance(structure.node(target), Method):
         return (target,)
-    return structure.methods_under(target) if target in structure.tasks else ()
+    return structure.methods_under(target)
 
 
 def schedule_problems(structure: TaskStructure, schedule: Any) -> list[Problem]:
@@ -161,8 +164,9 @@ def schedule_problems(structure: TaskStructure, schedule: Any) -> list[Problem]:
         return [Problem("shape", None, f"methods, agents, start and finish have lengths "
                         f"{len(methods)}, {len(agents)}, {len(start)}, {len(finish)}")]
     seen: set[str] = set()
+    all_methods = structure.methods  # (builds a mapping: once)
     for m, s, f in zip(methods, start, finish):
-        if m not in structure.methods:
+        if m not in all_methods:
             out.append(Problem("shape", m, f"{m} is not a method of the structure"))
         if m in seen:
             out.append(Problem("shape", m, f"{m} runs twice"))
@@ -201,7 +205,7 @@ def schedule_problems(structure: TaskStructure, schedule: Any) -> list[Problem]:
                                f"start time {_num(est)}"))
         # durations are uncertain: the method must be able to make its deadline, that is
         # finish by it with its shortest duration (its expected finish may be later)
-        shortest = min((o.duration.min_value() for o in structure.method(m).outcomes if o.density > 0),
+        shortest = min((o.duration.min_value() for o in all_methods[m].outcomes if o.density > 0),
                        default=0.0)
         if not _close_le(begin[m] + shortest, dl):
             out.append(Problem("window", m, f"{m} starts at {_num(begin[m])} and takes at least "
@@ -231,7 +235,7 @@ def schedule_problems(structure: TaskStructure, schedule: Any) -> list[Problem]:
                                    f"disabled it at {_num(when)} (disables {n.label})"))
 
     # QAF legality
-    for t in structure.tasks.values():
+    for t in structure.tasks.values():  # (once)
         qaf = QAF_ALIASES.get(t.qaf, t.qaf)
         kids = structure.children(t.label)
         if qaf == "q_exactly_one":

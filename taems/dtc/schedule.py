@@ -43,6 +43,7 @@ from numpy.typing import NDArray
 from taems.dtc import engine
 from taems.dtc.problem import Problem
 from taems.dtc.propagate import propagate
+from taems.model import qaf as qafs
 from taems.model.distribution import DEFAULT_MAX_POINTS, Distribution
 
 __all__ = ["Evaluation", "evaluate", "order", "refine", "all_orders", "ENUM_LIMIT", "FINAL_ENUM_LIMIT", "plan_methods", "prepare"]
@@ -51,8 +52,19 @@ __all__ = ["Evaluation", "evaluate", "order", "refine", "all_orders", "ENUM_LIMI
 ENUM_LIMIT = 4096
 #: Largest joint outcome space enumerated for the final evaluation of a kept plan.
 FINAL_ENUM_LIMIT = 32768
-#: Scenario-method evaluations an order search may spend per start (sets the effort).
-SEARCH_WORK = 200_000
+
+#: Orders of one alternative screened one by one on the estimate (more: local search).
+SCREEN_ORDERS = 60
+#: Budget of exact evaluations per alternative, in point-estimate units (see _exact_cost).
+EXACT_BUDGET = 100.0
+#: Estimated-best plans evaluated exactly at least.
+FINALISTS = 3
+#: Scenarios of the tie-breaking estimate (a power of 2).
+LATTICE_POINTS = 16
+#: Plans tied on the point estimate that the tie-break looks at.
+TIE_BREAKS = 12
+#: Priority-rule plans (best estimated first) the local search starts from.
+SEARCH_STARTS = 2
 
 Plan = tuple[tuple[int, ...], ...]
 
@@ -374,50 +386,174 @@ def _factorial(n: int) -> int:
     return out
 
 
+def _mean_scenario(problem: Problem, methods: Sequence[int]) -> engine.Scenarios:
+    """One scenario with every method's expected quality, duration and cost (and the
+    expected delays and powers): the cheap estimate orders are screened with."""
+    q, d, c, rand = {}, {}, {}, {}
+    for k in methods:
+        m = problem.methods[k]
+        q[k] = np.array([m.expected_quality])
+        d[k] = np.array([m.expected_duration])
+        c[k] = np.array([m.expected_cost])
+        for j, e in enumerate(m.gates + m.effects):
+            for attr in ("delay", "quality_power", "duration_power", "cost_power"):
+                dist: Distribution = getattr(e, attr)
+                if not dist.is_point():
+                    rand[(k, j, attr)] = np.array([dist.expected()])
+    return engine.Scenarios(np.ones(1), q, d, c, rand)
+
+
+def _lattice_scenarios(problem: Problem, methods: Sequence[int], n: int = LATTICE_POINTS) -> engine.Scenarios:
+    """``n`` equally weighted scenarios spread over the methods' outcomes: a rank-1
+    lattice (each method's outcome, quality, duration and cost at quantile levels
+    ``(j g + 1/2) / n`` for their own odd multipliers ``g``), no randomness. Delays
+    and powers at their means."""
+    base = _mean_scenario(problem, methods)
+    j = np.arange(n)
+    q, d, c = {}, {}, {}
+    for i, k in enumerate(methods):
+        m = problem.methods[k]
+        g = [1 + 2 * ((5 * (4 * i + a) + i) % (n // 2)) for a in range(4)]
+        u = [((j * g[a] + 0.5 + (i * 0.618034 * n)) % n) / n for a in range(4)]
+        cum = np.cumsum(m.densities)
+        o = np.minimum(np.searchsorted(cum, u[0] * cum[-1], side="right"), len(cum) - 1)
+        q[k], d[k], c[k] = (np.array([_quantile(dists[oi], ua) for oi, ua in zip(o, u[a])])
+                            for a, dists in ((1, m.quality), (2, m.duration), (3, m.cost)))
+    return engine.Scenarios(np.full(n, 1.0 / n), q, d, c, base.random)
+
+
+def _quantile(dist: Distribution, u: float) -> float:
+    cum = np.cumsum(dist.probs)
+    return float(dist.values[min(int(np.searchsorted(cum, u * cum[-1], side="right")), dist.values.size - 1)])
+
+
+class _Screen:
+    """Cheap estimates of plans of one method set, memoised. ``key(plan)`` (ordering
+    plans like :attr:`Evaluation.key`) runs the plan on one scenario of expected
+    values (the engine's plain-Python path); :meth:`best` breaks ties among the
+    best estimates with a run on :data:`LATTICE_POINTS` spread scenarios, which sees
+    what the mean scenario cannot (a max of uncertain finishes, a deadline met only
+    by the shorter outcomes)."""
+
+    def __init__(self, problem: Problem, methods: Sequence[int]) -> None:
+        self.problem = problem
+        self.methods = tuple(methods)
+        self.scen = _mean_scenario(problem, methods)
+        self.keys: dict[Plan, tuple[float, float, float]] = {}
+        self._spread: engine.Scenarios | None = None
+
+    def key(self, plan: Plan) -> tuple[float, float, float]:
+        got = self.keys.get(plan)
+        if got is None:
+            out = engine.execute_point(self.problem, plan, self.scen)
+            got = (-round(float(out.quality[0]), 9), round(float(out.duration[0]), 9), round(float(out.cost[0]), 9))
+            self.keys[plan] = got
+        return got
+
+    def spread_key(self, plan: Plan) -> tuple[float, float, float]:
+        if self._spread is None:
+            self._spread = _lattice_scenarios(self.problem, self.methods)
+        out = engine.execute(self.problem, plan, self._spread)
+        return (-round(out.mean(out.quality), 9), round(out.mean(out.duration), 9), round(out.mean(out.cost), 9))
+
+    def best(self, n: int) -> list[Plan]:
+        """The ``n`` best plans estimated so far (first estimated first among equals;
+        up to :data:`TIE_BREAKS` plans tied with the best are told apart by
+        :meth:`spread_key`)."""
+        rank = {plan: i for i, plan in enumerate(self.keys)}
+        ordered = sorted(self.keys, key=lambda pl: (self.keys[pl], rank[pl]))
+        top = self.keys[ordered[0]]
+        tied = [pl for pl in ordered[:TIE_BREAKS] if self.keys[pl] == top]
+        if len(tied) > n:
+            spread = {pl: self.spread_key(pl) for pl in tied}
+            ordered = sorted(tied, key=lambda pl: (spread[pl], rank[pl])) + ordered[len(tied):]
+        return ordered[:n]
+
+
+def _moves(plan: Plan) -> list[tuple[int, ...]]:
+    """Adjacent swaps, then one adjacent swap on each of two agents at once, then
+    longer moves of one method within its agent's order."""
+    moves: list[tuple[int, ...]] = []
+    for a, seq in enumerate(plan):
+        for i in range(len(seq) - 1):
+            moves.append((a, i, i + 1))
+    for a in range(len(plan)):
+        for b in range(a + 1, len(plan)):
+            for i in range(len(plan[a]) - 1):
+                for j in range(len(plan[b]) - 1):
+                    moves.append((a, i, i + 1, b, j, j + 1))
+    for a, seq in enumerate(plan):
+        n = len(seq)
+        for dist in range(1, n):
+            for i in range(n):
+                for j in (i - dist, i + dist):
+                    if 0 <= j < n and not (dist == 1 and j == i + 1):
+                        moves.append((a, i, j))
+    return moves
+
+
+def _moved(plan: Plan, move: tuple[int, ...]) -> Plan:
+    out = list(plan)
+    for a, i, j in (move[:3], move[3:]) if len(move) == 6 else (move,):
+        s = list(out[a])
+        s.insert(j, s.pop(i))
+        out[a] = tuple(s)
+    return tuple(out)
+
+
 def _local_search(
-    problem: Problem, prep: _Prepared, best: Evaluation, *, budget: int, enum_limit: int, cache: dict
-) -> Evaluation:
-    """First-improvement search over moves of one method to another place in its
-    agent's order (adjacent swaps first), each move evaluated exactly."""
+    problem: Problem, prep: _Prepared, start: Plan, key, *, budget: int  # type: ignore[no-untyped-def]
+) -> tuple[Plan, int]:
+    """First-improvement search over :func:`_moves` from ``start``, plans compared by
+    ``key`` (smaller is better); at most ``budget`` new plans are judged. Returns the
+    best plan and the budget left."""
+    best, best_key = start, key(start)
+    seen = {start}
     improved = True
     while improved and budget > 0:
         improved = False
-        # adjacent swaps, then one adjacent swap on each of two agents at once, then
-        # longer moves of one method
-        moves: list[tuple[int, ...]] = []
-        for a, seq in enumerate(best.plan):
-            for i in range(len(seq) - 1):
-                moves.append((a, i, i + 1))
-        for a in range(len(best.plan)):
-            for b in range(a + 1, len(best.plan)):
-                for i in range(len(best.plan[a]) - 1):
-                    for j in range(len(best.plan[b]) - 1):
-                        moves.append((a, i, i + 1, b, j, j + 1))
-        for a, seq in enumerate(best.plan):
-            n = len(seq)
-            for dist in range(1, n):
-                for i in range(n):
-                    for j in (i - dist, i + dist):
-                        if 0 <= j < n and not (dist == 1 and j == i + 1):
-                            moves.append((a, i, j))
-        for move in moves:
+        for move in _moves(best):
             if budget <= 0:
                 break
-            plan = list(best.plan)
-            for a, i, j in (move[:3], move[3:]) if len(move) == 6 else (move,):
-                s = list(plan[a])
-                s.insert(j, s.pop(i))
-                plan[a] = tuple(s)
-            cand = tuple(plan)
-            if not _respects(prep, problem, cand):
+            cand = _moved(best, move)
+            if cand in seen or not _respects(prep, problem, cand):
                 continue
-            if cand not in cache:
-                budget -= 1
-            ev = evaluate(problem, cand, enum_limit=enum_limit, cache=cache)
-            if ev.key < best.key:
-                best, improved = ev, True
+            seen.add(cand)
+            budget -= 1
+            k = key(cand)
+            if k < best_key:
+                best, best_key, improved = cand, k, True
                 break
-    return best
+    return best, budget
+
+
+def may_earn(problem: Problem, methods: Sequence[int]) -> bool:
+    """Whether some order of ``methods`` could give the root quality: every child of an
+    AND-like task, and some child of the others, has a method that can earn."""
+    keep = set(methods)
+    memo: dict[int, bool] = {}
+
+    def visit(n: int) -> bool:
+        if n not in memo:
+            if problem.is_method[n]:
+                k = problem.method_of_node[n]
+                memo[n] = k in keep and problem.methods[k].max_quality > 0
+            else:
+                kids = [visit(c) and w > 0 for c, w in zip(problem.children[n], problem.child_weights[n])]
+                and_like = qafs.combination_kind(problem.qaf[n]) == "and"
+                memo[n] = bool(kids) and (all(kids) if and_like else any(kids))
+        return memo[n]
+
+    return visit(problem.root_index)
+
+
+def _exact_cost(problem: Problem, methods: Sequence[int], enum_limit: int) -> float:
+    """Rough cost of one exact evaluation, in units of one point estimate: a fixed part
+    per method plus a little per scenario-method step (a propagated evaluation counts
+    as 32,768 scenarios: one only, the estimate chooses)."""
+    size = engine.joint_size(problem, methods, with_cost=False)
+    n = max(1, len(methods))
+    return 3.0 * n + (size if size <= enum_limit else 32768) * n / 400.0
 
 
 def order(
@@ -425,13 +561,20 @@ def order(
     methods: Sequence[int],
     *,
     search: bool = True,
-    max_swaps: int = 150,
+    max_swaps: int = 40,
     exhaustive_orders: int = 120,
     search_size: int = 12,
     enum_limit: int = ENUM_LIMIT,
     cache: dict | None = None,
+    effort: float = 1.0,
 ) -> tuple[Evaluation, tuple[int, ...]]:
     """The best plan found for a method set, evaluated, and the methods dropped.
+
+    Where order can matter, plans are searched on a cheap estimate (one scenario of
+    expected values, :class:`_Screen`): every order when there are at most
+    ``SCREEN_ORDERS`` of them, else a local search from the priority rules' plans.
+    Only the best few estimated plans are then evaluated exactly (all of them when
+    that is cheap, :data:`EXACT_BUDGET`), and the best exact one is kept.
 
     Parameters
     ----------
@@ -439,15 +582,16 @@ def order(
     methods : sequence of int
         The alternative (method indexes).
     search : bool
-        Try several priority rules and adjacent swaps where order can matter.
+        Try several priority rules and search orders where order can matter.
     max_swaps : int
-        Bound on the evaluations of the local search.
+        Bound on the plans each local-search start judges.
     exhaustive_orders : int
-        When the alternative has at most this many orders (per-agent permutations
-        keeping same-agent precedence), all are evaluated instead of searching.
+        At most this many orders are all evaluated exactly (when cheap enough).
     search_size : int
-        The local search runs only on alternatives of at most this many methods;
-        larger ones keep the best of the priority rules.
+        The search runs only on alternatives of at most this many methods; larger ones
+        keep the better of two priority rules' plans.
+    effort : float
+        Scales the exact-evaluation budget (1 by default).
     """
     cache = {} if cache is None else cache
     prep = prepare(problem, methods)
@@ -458,27 +602,42 @@ def order(
             if p not in plans:
                 plans.append(p)
     small = len(prep.methods) <= search_size
-    few = None
-    # the effort follows the cost of one evaluation: scenarios x methods
-    size = engine.joint_size(problem, prep.methods, with_cost=False)
-    work = (size if size <= enum_limit else 64) * max(1, len(prep.methods))
-    if not small:
-        plans = plans[:2]  # large alternatives: the two main rules only, no search
+    n_exact = 0
+    if not may_earn(problem, prep.methods):
+        plans = plans[:1]  # no order can earn: nothing to search
+    elif not small:
+        # large alternatives: no search; the rules' plans are told apart by the estimate
+        # unless one evaluation is cheap
+        if len(plans) > 1 and _exact_cost(problem, prep.methods, enum_limit) * len(plans) > EXACT_BUDGET:
+            plans = [min(plans, key=_Screen(problem, prep.methods).key)]
     elif search and prep.sensitive:
-        few = all_orders(problem, prep, limit=min(exhaustive_orders, max(4, SEARCH_WORK // work)))
-        if few is not None:
-            plans = few
+        cost = _exact_cost(problem, prep.methods, enum_limit)
+        n_exact = int(min(exhaustive_orders, max(1, effort * EXACT_BUDGET / cost)))
+        every = all_orders(problem, prep, limit=max(SCREEN_ORDERS, n_exact))
+        if every is not None and len(every) <= n_exact:
+            plans = every  # cheap enough: every order evaluated exactly
+        else:
+            screen = _Screen(problem, prep.methods)
+            for p in plans:
+                screen.key(p)
+            if every is not None:
+                for p in every:
+                    screen.key(p)
+            else:
+                for p in sorted(plans, key=screen.key)[:SEARCH_STARTS]:
+                    _local_search(problem, prep, p, screen.key, budget=max_swaps)
+            plans = screen.best(min(n_exact, FINALISTS))
     evals = [evaluate(problem, p, enum_limit=enum_limit, cache=cache) for p in plans]
     best = min(evals, key=lambda e: e.key)
-    if search and prep.sensitive and small and few is None:
-        # local search from each rule's plan (multi-start), best result kept; plans
-        # evaluated by propagation (large outcome spaces) get a short search
-        starts = sorted(evals, key=lambda e: e.key)[: 4 if work <= 5_000 else 1]
-        for ev in starts:
-            budget = int(min(max_swaps, max(12, SEARCH_WORK // work)))
-            got = _local_search(problem, prep, ev, budget=budget, enum_limit=enum_limit, cache=cache)
-            if got.key < best.key:
-                best = got
+    if n_exact > len(plans):
+        # budget left: a local search on exact evaluations from the best finalist
+        def exact_key(p: Plan) -> tuple[float, float, float]:
+            ev = evaluate(problem, p, enum_limit=enum_limit, cache=cache)
+            evals.append(ev)
+            return ev.key
+
+        got, _ = _local_search(problem, prep, best.plan, exact_key, budget=n_exact - len(plans))
+        best = min(evals, key=lambda e: e.key)
     dropped = list(prep.dropped)
     best = refine(problem, best, cache=cache)
     # a method that can never run (or earn) and is no source is dropped as well
@@ -518,54 +677,51 @@ def _timed_rows(problem: Problem, ev: Evaluation) -> tuple[tuple[str, ...], tupl
     )
 
 
-def _broken(problem: Problem, ev: Evaluation, rules: tuple[str, ...] = ("window", "disables", "enables")) -> set[int]:
+def _broken(problem: Problem, ev: Evaluation) -> set[int]:
     """Methods of ``ev``'s plan that :func:`taems.testing.schedule_problems` finds
-    against ``rules`` (window, disables, enables), as indexes."""
+    against its window, enables or disables rules, as indexes."""
     from taems.testing import schedule_problems  # the checker and the scheduler agree by construction
 
-    index = {m.label: k for k, m in enumerate(problem.methods)}
-    row = _Rows(*_timed_rows(problem, ev))
-    out = set()
-    for p in schedule_problems(problem.structure, row):
-        if p.rule not in rules or p.method not in index:
-            continue
-        k = index[p.method]
-        # the window rule judges the expected start and the outcomes' shortest duration;
-        # a method that still earns makes its deadline in some outcomes (it starts
-        # earlier in them, or a facilitation shortens it): kept
-        if p.rule == "window" and ev.method_quality[k] > 1e-12:
-            continue
-        out.add(k)
-    return out
+    index = problem.method_index
+    return {index[p.method] for p in schedule_problems(problem.structure, _Rows(*_timed_rows(problem, ev)))
+            if p.rule in ("window", "disables", "enables") and p.method in index}
+
+
+def _without(problem: Problem, ev: Evaluation, drop: set[int], *, enum_limit: int, cache: dict) -> Evaluation:
+    plan = tuple(tuple(k for k in seq if k not in drop) for seq in ev.plan)
+    return refine(problem, evaluate(problem, plan, enum_limit=enum_limit, cache=cache), cache=cache)
 
 
 def _repair(problem: Problem, ev: Evaluation, *, enum_limit: int, cache: dict) -> tuple[Evaluation, list[int]]:
     """Drop the methods the plan runs against their windows or NLEs, as
-    :func:`taems.testing.schedule_problems` judges them on expected times: one that
-    cannot make its deadline (it earns nothing), one started after its disabler is
-    active, one started before its enabler is active plus the delay's mean. Repeats
-    on the re-evaluated plan until none is left."""
+    :func:`taems.testing.schedule_problems` judges them on expected times (one that
+    cannot make its deadline, one started after its disabler is active, one started
+    before its enabler is active plus the delay's mean), as long as that costs no
+    expected quality. The checks judge expectations while the engine is exact per
+    outcome: a flagged method whose removal would lower E[Q] earns in the outcomes
+    where it runs by the rules (it starts earlier in them, a facilitation shortens
+    it, it is skipped in the others), and is kept. Repeats on the re-evaluated plan."""
     if not any(m.gates or m.deadline < np.inf for m in problem.methods):
         return ev, []
     gone: list[int] = []
-    first = ev
+    kept: set[int] = set()
     for _ in range(len(problem.methods) + 1):
-        bad = _broken(problem, ev)
+        bad = _broken(problem, ev) - kept
         if not bad:
             break
-        gone.extend(sorted(bad))
-        plan = tuple(tuple(k for k in seq if k not in bad) for seq in ev.plan)
-        ev = refine(problem, evaluate(problem, plan, enum_limit=enum_limit, cache=cache), cache=cache)
-    if ev.expected_quality <= 0 < first.expected_quality:
-        # a plan that earns in some outcomes is not given up for the checks: only the
-        # methods it runs past their deadlines for nothing go
-        late = sorted(k for k in _broken(problem, first, rules=("window",)) if first.method_quality[k] <= 1e-12)
-        if late:
-            plan = tuple(tuple(k for k in seq if k not in late) for seq in first.plan)
-            cut = refine(problem, evaluate(problem, plan, enum_limit=enum_limit, cache=cache), cache=cache)
-            if cut.expected_quality >= first.expected_quality - 1e-9 * max(1.0, first.expected_quality):
-                return cut, late
-        return first, []
+        tol = 1e-9 * max(1.0, abs(ev.expected_quality))
+        cut = _without(problem, ev, bad, enum_limit=enum_limit, cache=cache)
+        if cut.expected_quality >= ev.expected_quality - tol:
+            ev = cut
+            gone.extend(sorted(bad))
+            continue
+        for k in sorted(bad):  # one at a time: only those that cost nothing go
+            cut = _without(problem, ev, {k}, enum_limit=enum_limit, cache=cache)
+            if cut.expected_quality >= ev.expected_quality - tol:
+                ev = cut
+                gone.append(k)
+                break
+            kept.add(k)
     return ev, gone
 
 
