@@ -65,6 +65,21 @@ class ModeledConfig:
     #: the roads around known buried civilians, then the nearest road it has not
     #: seen) or ``rest``.
     idle: str = "follow"
+    #: ``modeled.pf.own_road``: which blockades on the PF's own road are candidates:
+    #: ``all`` (every one, each cleared to the end) or ``lane`` (those near trapped
+    #: civilians or agents, and the others only while the road looks impassable by
+    #: the movement rule, so a plain one drops out once a lane is open and the PF
+    #: carries on: "blockades between the agent and its target are cleared on the
+    #: way" says a passable road is what a PF needs from them).
+    own_road: str = "all"
+    #: ``modeled.pf.idle_order``: with ``idle = follow``, the places a PF with no
+    #: candidate walks to, first that applies wins: ``refuge`` (the roads at the
+    #: refuges' doors it has not stood on), ``civilian`` (the roads beside buildings
+    #: of known buried civilians it has not stood on since it learnt of them),
+    #: ``teammate`` (the AT or FB seen most recently, until within half the voice
+    #: range, so it hears their requests; ``fire`` or ``ambulance``: that kind
+    #: only), then the nearest road never seen.
+    idle_order: tuple[str, ...] = ("refuge", "civilian", "teammate")
 
     # --- every modeled agent ---------------------------------------------------------
     #: ``modeled.stuck_cycles``: a moving agent whose position has not changed for
@@ -94,6 +109,22 @@ class ModeledConfig:
     #: ``modeled.at.wait_for_buried``: an AT with nothing to carry waits beside the
     #: nearest known buried civilian (as the ADF sample AT does) instead of searching.
     wait_for_buried: bool = True
+    #: ``modeled.fb.choice``: which known buried civilian an FB digs next:
+    #: ``nearest`` (the nearest whose way in looks open), ``saveable`` (the same
+    #: among those it expects to be alive when dug out and carried to a refuge) or
+    #: ``quickest`` (among those, the one it can free soonest: travel plus
+    #: buriedness); both fall back to ``nearest`` when it expects none to live.
+    #: The paper says only "digs buried civilians out".
+    fb_choice: str = "nearest"
+    #: ``modeled.travel_mm_per_cycle``: the walking speed agents assume when they
+    #: estimate how long a trip takes (RCRS agents walk up to about 40 m a cycle
+    #: on open roads; turns and lanes slow them).
+    travel_mm_per_cycle: float = 30000.0
+    #: ``modeled.damage_growth``: the k of RCRS's damage recurrence
+    #: ``d + k d^2 + l`` that an FB assumes when it estimates how long a buried
+    #: civilian it saw or heard of has left (RCRS's misc.cfg: 3.5e-5 for the bury
+    #: injury, the larger part of a buried civilian's damage; 2.5e-4 for collapse).
+    damage_growth: float = 0.000035
 
     @classmethod
     def from_mapping(cls, config: Mapping[str, str]) -> "ModeledConfig":
@@ -120,6 +151,13 @@ class ModeledConfig:
             raise ValueError(f"modeled.pf.idle must be follow, explore or rest, not {self.idle!r}")
         if len(self.weights) != 3:
             raise ValueError("modeled.pf.weights needs three numbers: quality,duration,cost")
+        unknown = set(self.idle_order) - {"refuge", "civilian", "teammate", "fire", "ambulance"}
+        if unknown:
+            raise ValueError(f"modeled.pf.idle_order: unknown step(s) {', '.join(sorted(unknown))}")
+        if self.own_road not in ("all", "lane"):
+            raise ValueError(f"modeled.pf.own_road must be all or lane, not {self.own_road!r}")
+        if self.fb_choice not in ("nearest", "saveable", "quickest"):
+            raise ValueError(f"modeled.fb.choice must be nearest, saveable or quickest, not {self.fb_choice!r}")
         if self.alternatives < 1:
             raise ValueError("modeled.pf.alternatives must be at least 1")
 
@@ -136,6 +174,8 @@ _KEY_OF_FIELD = {
     "trapped_agent_kinds": "pf.trapped_agent_kinds",
     "low_level_clear": "pf.low_level_clear",
     "idle": "pf.idle",
+    "own_road": "pf.own_road",
+    "idle_order": "pf.idle_order",
     "stuck_cycles": "stuck_cycles",
     "give_up_after": "give_up_after",
     "give_up_cycles": "give_up_cycles",
@@ -145,6 +185,9 @@ _KEY_OF_FIELD = {
     "reroute_penalty_mm": "reroute_penalty_mm",
     "at_follow": "at.follow",
     "wait_for_buried": "at.wait_for_buried",
+    "fb_choice": "fb.choice",
+    "travel_mm_per_cycle": "travel_mm_per_cycle",
+    "damage_growth": "damage_growth",
 }
 
 #: Every key with its default, as text (what a ``.cfg`` file would say).

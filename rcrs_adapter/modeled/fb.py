@@ -9,7 +9,7 @@ from rcrs_adapter.modeled.base import ModeledAgent
 from rcrs_adapter.modeled.protocol import CivilianMessage
 from rcrs_adapter.sim.api import Command, EntityId, HumanView, Rescue
 
-__all__ = ["FireBrigade"]
+__all__ = ["FireBrigade", "cycles_left"]
 
 
 class FireBrigade(ModeledAgent):
@@ -42,14 +42,28 @@ class FireBrigade(ModeledAgent):
         ]
 
     def _target(self) -> HumanView | None:
-        """The civilian to dig: the current one while valid; else the nearest known
-        buried civilian whose way in looks open (by what the FB has seen); else the
-        nearest one at all (on the way it speaks what blocks it)."""
+        """The civilian to dig: the current one while valid; else, by
+        ``modeled.fb.choice``, the quickest to free of those expected alive by then
+        (:meth:`_quickest`) or the nearest known buried civilian whose way in looks
+        open (by what the FB has seen); else the nearest one at all (on the way it
+        speaks what blocks it)."""
         buried = {c.id: c for c in self._buried()}
         if self.target in buried:
-            return buried[self.target]
+            current = buried[self.target]
+            if self.config.fb_choice == "nearest" or current.position != self.position or self._saveable(current, 0.0):
+                return current
+            del buried[self.target]  # it will die before it is out: dig someone else
         if not buried:
             return None
+        if self.config.fb_choice == "quickest":
+            quick = self._quickest(list(buried.values()))
+            if quick is not None:
+                return quick
+        elif self.config.fb_choice == "saveable":
+            dist = self.router.distances(self.position)
+            alive = {i: c for i, c in buried.items() if c.position in dist
+                     and self._saveable(c, dist[c.position] / self.config.travel_mm_per_cycle)}
+            buried = alive or buried
         by_area: dict[EntityId, list[HumanView]] = {}
         for c in buried.values():
             by_area.setdefault(c.position, []).append(c)
@@ -61,6 +75,33 @@ class FireBrigade(ModeledAgent):
         if order:
             return min(by_area[order[0]], key=lambda c: c.id)
         return None
+
+    def _quickest(self, buried: list[HumanView]) -> HumanView | None:
+        """Triage: the civilian freed soonest (travel at ``travel_mm_per_cycle``
+        plus its buriedness, one per cycle), among those whose estimated time left
+        outlasts that and whose way in looks open, else among those expected to
+        live; None when it expects every one to die first."""
+        dist = self.router.distances(self.position)
+        ranked = []
+        for c in buried:
+            if c.position not in dist:
+                continue
+            eta = dist[c.position] / self.config.travel_mm_per_cycle
+            if self._saveable(c, eta):
+                ranked.append((not self.route_open(c.position), eta + c.buriedness, c.id, c))
+        return min(ranked)[3] if ranked else None
+
+    def _saveable(self, c: HumanView, eta: float) -> bool:
+        """Whether ``c`` should still be alive when dug out, ``eta`` cycles from now,
+        and carried to the nearest refuge, by RCRS's damage recurrence from what the
+        FB last knew of it."""
+        known = max(self.memory.last_seen.get(c.id, -1), self.memory.heard_at.get(c.id, -1))
+        since = max(0, self.time - known) if known >= 0 else 0
+        to_refuge = self.router.distances(c.position)
+        carry = min((to_refuge[r] for r in self.static_map.refuges() if r in to_refuge), default=0.0)
+        needed = since + eta + c.buriedness + carry / self.config.travel_mm_per_cycle
+        return cycles_left(c.hp, c.damage, self.config.damage_growth) > needed
+
 
     def _announce_buried(self) -> None:
         """Buried civilians it sees: for the ATs (they come and wait), the other
@@ -83,3 +124,22 @@ class FireBrigade(ModeledAgent):
             elif cid in self.rescued:  # carried away, or dead: nothing left to ask for
                 self.rescued.discard(cid)
                 self.outbox.withdraw(CivilianMessage, cid)
+
+
+def cycles_left(hp: float, damage: float, k: float, l: float = 0.11, horizon: int = 1000) -> int:
+    """Cycles until ``hp`` reaches 0 when ``damage`` grows by ``k d^2 + l`` a cycle
+    (RCRS's misc simulator, without its noise); ``horizon`` when it lasts longer.
+
+    >>> cycles_left(9889, 111, 0.000035)  # a badly hurt buried civilian
+    73
+    >>> cycles_left(10000, 0, 0.000035)
+    1000
+    """
+    if damage <= 0:
+        return horizon
+    for t in range(horizon):
+        if hp <= 0:
+            return t
+        damage += k * damage * damage + l
+        hp -= damage
+    return horizon

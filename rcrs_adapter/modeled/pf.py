@@ -91,6 +91,7 @@ class PoliceForce(ModeledAgent):
         agent_points = self._trapped_agent_points()
         dist = self.router.distances(self.position)
         out = []
+        lane = self.config.own_road == "lane" and self._passable(self.position)
         for bid, srcs in sources.items():
             view = memory.blockade(bid)
             if view is None or (view.position != self.position and self.unreachable(view.position)):
@@ -103,13 +104,17 @@ class PoliceForce(ModeledAgent):
                     continue  # not reachable on the map graph
                 road = self.static_map.areas[view.position]
                 travel = to_road + math.hypot(view.x - road.x, view.y - road.y)
+            near_civilian = self._near_areas(bid, civilian_areas)
+            near_agent = self._near_points(bid, agent_points)
+            if lane and srcs == ["own-road"] and not (near_civilian or near_agent):
+                continue  # the road is passable: nothing to gain from clearing it further
             out.append(
                 Candidate(
                     bid,
                     repair_cost=int(view.repair_cost),
                     travel_m=travel / 1000.0,
-                    near_civilian=self._near_areas(bid, civilian_areas),
-                    near_agent=self._near_points(bid, agent_points),
+                    near_civilian=near_civilian,
+                    near_agent=near_agent,
                     sources=tuple(dict.fromkeys(srcs)),
                     road=view.position,
                     x=view.x,
@@ -117,6 +122,19 @@ class PoliceForce(ModeledAgent):
                 )
             )
         return out
+
+    def _passable(self, road: EntityId) -> bool:
+        """Whether, by the movement rule applied to what the PF has seen, one piece
+        of ``road``'s free space reaches every passable edge (an agent can cross it
+        any way it is entered)."""
+        from shapely.geometry import LineString
+
+        parts = self.free_space(road)
+        if parts is None:
+            return True
+        edges = [LineString([e.start, e.end]) for e in self.static_map.areas[road].edges if e.neighbour is not None]
+        reach = AGENT_RADIUS_MM + 50.0
+        return any(all(part.distance(edge) <= reach for edge in edges) for part in parts)
 
     def _trapped_civilian_areas(self) -> list[EntityId]:
         areas = set()
@@ -222,7 +240,14 @@ class PoliceForce(ModeledAgent):
             return Rest()
         target = None
         if self.config.idle == "follow":
-            target = self._refuge_target() or self._civilian_target() or self.follow_target(("fire", "ambulance"))
+            steps = {"refuge": self._refuge_target, "civilian": self._civilian_target,
+                     "teammate": lambda: self.follow_target(("fire", "ambulance")),
+                     "fire": lambda: self.follow_target(("fire",)),
+                     "ambulance": lambda: self.follow_target(("ambulance",))}
+            for step in self.config.idle_order:
+                target = steps[step]()
+                if target is not None:
+                    break
         if target is None:
             target = self._explore_target()
         if target is None:

@@ -7,7 +7,7 @@ from rcrs_adapter.modeled import factory, protocol
 from rcrs_adapter.modeled.at import AmbulanceTeam
 from rcrs_adapter.modeled.fb import FireBrigade
 from rcrs_adapter.modeled.pf import PoliceForce
-from rcrs_adapter.sim.api import Clear, HumanView, Load, Move, Rescue, Speak, Unload
+from rcrs_adapter.sim.api import BlockadeView, Clear, HumanView, Load, Move, Rescue, Speak, Unload
 
 from tests.adapter._maps import blockade, chain_map, heard, me, obs, road_view
 
@@ -135,3 +135,46 @@ def test_ambulance_trusts_the_civilians_position_not_an_unrefused_load():
     carried = HumanView(900, "civilian", 101, 30000, 12000, 8000, 50, 0)
     cmds = at.act(obs(6, me(101, "ambulance", 10, 30000, 12000), carried))
     assert at.carrying == 900 and isinstance(cmds[0], Move) and cmds[0].path[-1] == 20
+
+
+def _with(smap, **config):
+    from rcrs_adapter.sim.api import StaticMap
+
+    return StaticMap(smap.areas, smap.agents, {**smap.config, **config})
+
+
+def test_own_road_lane_keeps_only_blockades_that_close_the_road():
+    small = blockade(700, 2, 30000, 1000, half=900)  # a corner: the road stays passable
+    for mode, expected in (("all", {700}), ("lane", set())):
+        pf = PoliceForce(100, _with(SMAP, **{"modeled.pf.own_road": mode}), 0)
+        pf.act(obs(3, me(100, "police", 2, 25000, 4000), road_view(2, small), small))
+        assert set(cands_by_id(pf)) == expected, mode
+    wall = BlockadeView(701, 2, 32000, 4000, (31000, -10, 33000, -10, 33000, 8010, 31000, 8010), 40)
+    pf = PoliceForce(100, _with(SMAP, **{"modeled.pf.own_road": "lane"}), 0)
+    pf.act(obs(3, me(100, "police", 2, 25000, 4000), road_view(2, small, wall), small, wall))
+    assert set(cands_by_id(pf)) == {700, 701}  # closed: every blockade on it counts again
+
+
+def test_fb_choice_saveable_skips_a_civilian_it_expects_to_die_first():
+    from rcrs_adapter.modeled.fb import cycles_left
+
+    doomed = HumanView(900, "civilian", 10, 30000, 14000, 1000, 200, 30)
+    fine = HumanView(901, "civilian", 10, 30000, 14000, 10000, 10, 30)
+    assert cycles_left(1000, 200, 0.000035) < 30 < cycles_left(10000, 10, 0.000035)
+    chosen = {}
+    for mode in ("nearest", "saveable", "quickest"):
+        fb = FireBrigade(102, _with(SMAP, **{"modeled.fb.choice": mode}), 0)
+        fb.act(obs(3, me(102, "fire", 2, 25000, 4000), doomed, fine))
+        chosen[mode] = fb.target
+    assert chosen == {"nearest": 900, "saveable": 901, "quickest": 901}
+
+
+def test_pf_idle_order_is_a_config_key():
+    import pytest
+
+    from rcrs_adapter.modeled.config import ModeledConfig
+
+    assert ModeledConfig().idle_order == ("refuge", "civilian", "teammate")
+    assert ModeledConfig.from_mapping({"modeled.pf.idle_order": "teammate,refuge"}).idle_order == ("teammate", "refuge")
+    with pytest.raises(ValueError, match="idle_order"):
+        ModeledConfig.from_mapping({"modeled.pf.idle_order": "refuge,nap"})
