@@ -151,8 +151,8 @@ def exact(
             if ev.key <= best.key:
                 best = ev
                 dropped.extend(weak)
-        if best.plan in seen:
-            continue
+        if best.plan in seen or not any(best.plan):
+            continue  # as the scheduler: one schedule per plan, none for an empty plan
         seen.add(best.plan)
         rows.append((methods, best, tuple(sorted(dropped))))
     return rate_schedules(problem, rows, options)

@@ -117,8 +117,10 @@ def _search(
         rows: list[tuple[tuple[int, ...], Evaluation, tuple[int, ...]]] = []
         for mask in masks[lo : lo + K]:
             ev, dropped = order(problem, members(mask), enum_limit=enum_limit, cache=cache)
-            if ev.plan in seen:
-                continue  # two alternatives that reduce to the same plan are one schedule
+            if ev.plan in seen or not any(ev.plan):
+                # two alternatives that reduce to the same plan are one schedule; one
+                # that reduces to no method at all is none
+                continue
             seen.add(ev.plan)
             rows.append((members(mask), ev, dropped))
         if rows and max(ev.expected_quality for _, ev, _ in rows) > 0:
@@ -333,13 +335,18 @@ def _fast_singletons(
                 for dens, q, d in zip(m.densities, m.quality, m.duration)
             )
     g = rate(eq, ed, ec, options)
-    idx = np.lexsort((np.arange(n), -eq, -g))
-    if k is not None:
-        idx = idx[:k]
-    rows = []
-    for i in idx.tolist():
-        rows.append(((i,), _single_evaluation(problem, i, w[i], max_points), ()))
-    return rate_schedules(problem, rows, options)
+    idx = np.lexsort((np.arange(n), -eq, -g)).tolist()
+    # as on the general path: the K best by estimate form S, less those that reduce to
+    # no method (one that cannot make its deadline from its earliest start, or earns 0
+    # in every outcome, is dropped); should none of them earn, the next K are tried
+    K = n if k is None else max(1, k)
+    for lo in range(0, min(n, K * MAX_CHUNKS), K):
+        chosen = [i for i in idx[lo : lo + K]
+                  if ms[i].max_quality > 0 and ms[i].est + ms[i].min_duration <= ms[i].deadline + 1e-9]
+        if chosen and max(eq[i] for i in chosen) > 0:
+            rows = [((i,), _single_evaluation(problem, i, w[i], max_points), ()) for i in chosen]
+            return rate_schedules(problem, rows, options)
+    raise NoFeasibleSchedule(diagnose(problem))
 
 
 def _single_evaluation(problem: Problem, i: int, weight: float, max_points: int) -> Evaluation:

@@ -70,3 +70,36 @@ def test_weights_change_the_choice():
     assert only_d[0].expected_duration == pytest.approx(d.min())
     only_c = schedule(s, criteria=(0, 0, 1), alternatives=None)
     assert only_c[0].expected_cost == pytest.approx(c.min())
+
+
+def _with_deadlines(n: int, seed: int):
+    """Single-method alternatives (no NLEs), some with earliest starts, and deadlines
+    that several candidates cannot make."""
+    from taems.model import Distribution, Method, Outcome, Task, TaskStructure
+
+    rng = np.random.default_rng(seed)
+    labels = [f"m{i}" for i in range(n)]
+    forms = [Task("T", agent="A", qaf="q_exactly_one", subtasks=tuple(labels))]
+    for lab in labels:
+        d = float(rng.integers(1, 6))
+        forms.append(Method(lab, agent="A", supertasks=("T",),
+                            earliest_start_time=float(rng.integers(0, 3)) if rng.random() < 0.4 else None,
+                            deadline=float(rng.integers(2, 8)) if rng.random() < 0.5 else None,
+                            outcomes=(Outcome(quality=Distribution.point(float(rng.integers(1, 20))),
+                                              duration=Distribution([d, d + 2], [0.5, 0.5]),
+                                              cost=Distribution.point(float(rng.integers(0, 9)))),)))
+    return TaskStructure(forms=tuple(forms))
+
+
+@pytest.mark.parametrize("k", [3, 10, None])
+def test_fast_path_keeps_the_rules_of_the_general_path(monkeypatch, k):
+    from taems.testing import schedule_problems
+
+    s = _with_deadlines(30, 5)
+    fast = schedule(s, alternatives=k)
+    # every schedule passes the checks: no candidate that cannot make its deadline
+    assert all(not schedule_problems(s, x) and x.methods for x in fast)
+    monkeypatch.setattr(pipeline, "_fast_singletons", lambda *a, **kw: None)
+    slow = schedule(s, alternatives=k)
+    assert [x.methods for x in fast] == [x.methods for x in slow]
+    assert [x.goodness for x in fast] == pytest.approx([x.goodness for x in slow], abs=1e-12)
