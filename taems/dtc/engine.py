@@ -20,7 +20,10 @@ the next method of the agent that can act first:
 
 Scenarios come from :func:`enumerate_scenarios` (the whole joint outcome
 distribution with its probabilities: exact expectations) or
-:func:`sample_scenarios` (Monte Carlo).
+:func:`sample_scenarios` (Monte Carlo). :func:`execute_merged` runs the same rules
+on the joint distribution without enumerating it in full: a method's outcome is
+drawn when it starts and scenarios whose futures are identical are merged after
+every step, which keeps expectations exact on much larger outcome spaces.
 """
 
 from __future__ import annotations

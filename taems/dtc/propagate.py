@@ -258,16 +258,27 @@ def _processing_order(problem: Problem, plan: Sequence[Sequence[int]]) -> list[t
 
 
 def propagate(problem: Problem, plan: Sequence[Sequence[int]], *, max_points: int = 16,
-              merge_limit: int = engine.MERGE_LIMIT) -> dict:
+              merge_limit: int | None = None) -> dict:
     """Distributions and expectations of ``plan`` (see module doc).
 
-    ``merge_limit`` bounds the merged exact evaluation tried first (0: skip it; the
-    final evaluation of a kept plan can afford :data:`taems.dtc.engine.FINAL_MERGE_LIMIT`).
+    ``merge_limit`` bounds the merged exact evaluation tried first (None:
+    :data:`taems.dtc.engine.MERGE_LIMIT`; 0: skip it; the final evaluation of a kept
+    plan can afford :data:`taems.dtc.engine.FINAL_MERGE_LIMIT`).
     Returns a dict with ``quality``, ``duration``, ``cost`` (Distributions), per
     method ``start``, ``finish`` (expected), ``method_quality``, ``run_probability``,
     and ``exact`` (True when the merged evaluation succeeded).
     """
-    merged = engine.execute_merged(problem, plan, limit=merge_limit) if merge_limit else None
+    limit = engine.MERGE_LIMIT if merge_limit is None else merge_limit
+    merged = None
+    if limit > 0:
+        # one failed attempt per method set and limit: other orders of the same methods
+        # would most likely fail as well, after costing as much
+        failed = problem.memo.setdefault("merge-failed", {})
+        methods = frozenset(k for seq in plan for k in seq)
+        if failed.get(methods, 0) < limit:
+            merged = engine.execute_merged(problem, plan, limit=limit)
+            if merged is None:
+                failed[methods] = limit
     if merged is not None:
         w = merged.weight
         return {
