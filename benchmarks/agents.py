@@ -11,11 +11,29 @@
 Run: ``.venv/bin/python benchmarks/agents.py`` (``--no-big`` skips the big city;
 ``--means 1023:1033`` prints instead the calibration figures averaged over those seeds).
 Figures are recorded in ``docs/perf/agents.md``.
+
+Diagnostics (``docs/notes/default-team-diagnosis.md``):
+
+* ``--rescue-chain N``: the default team on the four score scenarios, with the runs of
+  ``rcrs experiment scores --seeds N`` (the scenario's own earthquake, N replicates and
+  the own-seed run), link by link of the rescue chain: civilians seen hurt, fire
+  brigades and ambulances with a target, cycles stuck on the way and what stops them,
+  targets reached, digs, loads, survivors.
+  ``--what-if channels|precision|doors`` (or several joined by ``+``) reruns it with one
+  rule changed *for the diagnosis only*: every agent subscribed to the channels
+  ``DefaultChannelSubscriber`` picks (ADF subscribes to channel 1 only); damage seen
+  exactly (``perception.los.precision.damage`` 1 instead of 50); no debris on the road
+  at a collapsed building's own door. None of these is the sample team's behaviour or
+  RCRS's physics; they measure what each link costs.
+* ``--freezes A:B``: calib-1 over seeds A..B-1: in how many runs the police stops
+  clearing for good by cycle 75, and how (trapped inside debris from the start, a
+  ``Move`` repeated without moving, a ``ClearArea`` repeated that clears nothing).
 """
 
 from __future__ import annotations
 
 import collections
+import contextlib
 import os
 import sys
 import tempfile
@@ -179,7 +197,213 @@ def calibration_means(name: str, seeds: range) -> None:
         print(f"- {key}: {np.mean(values):.3f}")
 
 
+def _door_roads(world) -> dict:
+    """Road id -> the building whose door it touches (the map's entrance roads)."""
+    doors = {}
+    for area in world.areas.values():
+        if area.is_road:
+            for edge in area.edges:
+                if edge.neighbour is not None and world.areas[edge.neighbour].is_building:
+                    doors[area.id] = edge.neighbour
+    return doors
+
+
+@contextlib.contextmanager
+def _what_if(what: str):
+    """Diagnostic rule changes (see the module docstring); restored on exit."""
+    from rcrs_adapter.sim import collapse
+    from rcrs_adapter.sim.agents import base
+    from rcrs_adapter.sim.agents import messages as msg
+
+    changes = {w for w in what.split("+") if w}
+    unknown = changes - {"channels", "precision", "doors"}
+    if unknown:
+        raise SystemExit(f"--what-if: unknown {sorted(unknown)} (channels, precision, doors)")
+    saved_init, saved_pieces = base.SampleAgent.__init__, collapse.debris_pieces
+    if "channels" in changes:
+        def init(self, *args, **kwargs):
+            saved_init(self, *args, **kwargs)
+            self.channels = msg.platoon_channels(self.kind, self.config)
+        base.SampleAgent.__init__ = init
+    if "doors" in changes:
+        def pieces(area, distance_mm, roads):
+            return [(road, polygon) for road, polygon in saved_pieces(area, distance_mm, roads)
+                    if not any(edge.neighbour == area.id for edge in road.edges)]
+        collapse.debris_pieces = pieces
+    try:
+        yield {"perception.los.precision.damage": 1} if "precision" in changes else {}
+    finally:
+        base.SampleAgent.__init__, collapse.debris_pieces = saved_init, saved_pieces
+
+
+def _stuck_reason(free, world, position, path, x, y) -> str:
+    """Why a mover that did not move is stuck: its own road's free space (for a
+    500 mm body) does not reach the exit edge, the next road's free space does not
+    reach that edge, or a free way exists (the movement model's doing)."""
+    import shapely
+
+    if len(path) < 2:
+        return "no next area"
+    following = path[1]
+    edge = free.line(position, following)
+    parts = free.components(position, 500.0)
+    if parts is not None:
+        here = shapely.Point(x, y)
+        own = min(parts, key=lambda part: part.distance(here)) if parts else None
+        if own is None or own.distance(edge) > 550.0:
+            return "exit cut off on its own road"
+    nxt = world.areas[following]
+    if nxt.is_road and nxt.blockades:
+        ahead = free.components(following, 500.0) or []
+        if not any(part.distance(edge) <= 550.0 for part in ahead):
+            return "entry of the next road cut off"
+    return "a free way exists"
+
+
+def rescue_chain(replicates: int, what_if: str = "") -> None:
+    """The default team's rescue chain on the score scenarios (module docstring)."""
+    from rcrs_adapter.experiments import experiment_runs
+    from rcrs_adapter.sim.api import Load, Move, Rescue, Unload
+    from rcrs_adapter.sim.movement import FreeSpace
+    from rcrs_adapter.sim.scenario import load_scenario
+
+    runs = experiment_runs("scores", seeds=replicates, agent_sets=("default",))
+    totals = collections.Counter()
+    label = f" (what if: {what_if})" if what_if else ""
+    print(f"\n## Rescue chain of the default team, `rcrs experiment scores --seeds {replicates}` runs{label}")
+    print("| scenario | runs | score | survivors | runs with a dig-out | civilians seen hurt by FB / PF / AT "
+          "| FB with a target | FB cycles stuck: door road / street | targets FBs reached | digs "
+          "| targets ATs reached | loads | unloads in a refuge |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    with _what_if(what_if) as overrides:
+        by_scenario: dict[str, collections.Counter] = collections.defaultdict(collections.Counter)
+        for spec in runs:
+            c = by_scenario[spec.scenario_name]
+            scenario = load_scenario(spec.scenario, overrides={**dict(spec.overrides), **overrides})
+            env = RescueEnv(scenario, agents=factory)
+            observations = env.reset(seed=spec.run_seed)
+            world = env.world
+            free, doors = FreeSpace(world), _door_roads(world)
+            civilians = sorted(h.id for h in world.humans.values() if h.kind == "civilian")
+            seen_hurt = collections.defaultdict(set)
+            targeted, reached = collections.defaultdict(set), collections.defaultdict(set)
+            while not env.done:
+                for agent_id, observation in observations.items():
+                    for civ in civilians:
+                        view = observation.changes.get(civ)
+                        if view is not None and view.damage > 0:
+                            seen_hurt[env.agents[agent_id].kind].add(civ)
+                actions = {a: env.agents[a].act(o) for a, o in observations.items()}
+                before = {a: (world.humans[a].x, world.humans[a].y, world.humans[a].position) for a in actions}
+                observations = env.step(actions)
+                for agent_id, agent in env.agents.items():
+                    me = world.humans[agent_id]
+                    if agent.kind == "police":
+                        continue
+                    target = agent.human_detector.result
+                    chosen = [a for a in actions[agent_id] if isinstance(a, (Move, Rescue, Load, Unload))]
+                    action = chosen[0] if chosen else None
+                    refused = {id(r.command) for r in observations[agent_id].rejected}
+                    if isinstance(action, Load) and id(action) not in refused:
+                        c["loads"] += 1
+                    if isinstance(action, Unload) and id(action) not in refused and world.areas[me.position].is_refuge:
+                        c["unloads in a refuge"] += 1
+                    if target is None:
+                        continue
+                    goal = world.humans[target].position
+                    targeted[agent_id].add(target)
+                    if me.position == goal:
+                        reached[agent_id].add(target)
+                        if isinstance(action, Rescue) and agent.kind == "fire" and id(action) not in refused:
+                            c["digs"] += 1
+                    elif isinstance(action, Move) and before[agent_id][:2] == (me.x, me.y):
+                        x, y, position = before[agent_id]
+                        where = "door road" if position in doors else "street"
+                        c[f"{agent.kind} stuck {where}"] += 1
+                        c[f"{agent.kind} stuck: {_stuck_reason(free, world, position, action.path, x, y)}"] += 1
+            result = env.result()
+            c["runs"] += 1
+            c["score"] += result.score_paper
+            c["survivors"] += result.civilians_alive
+            c["runs with a dig-out"] += result.milestones.get("first_rescue") is not None
+            for kind in ("fire", "police", "ambulance"):
+                c[f"seen hurt {kind}"] += len(seen_hurt[kind])
+            c["civilians"] += len(civilians)
+            for agent_id, targets in targeted.items():
+                c[f"{env.agents[agent_id].kind} with a target"] += 1
+                c[f"{env.agents[agent_id].kind} reached"] += len(reached[agent_id])
+            c["fire brigades"] += sum(a.kind == "fire" for a in env.agents.values())
+        for name, c in by_scenario.items():
+            _chain_row(name, c)
+            totals.update(c)
+    _chain_row("all", totals)
+    print("FB and AT cycles stuck with a target, by what stops them:",
+          {k.split(": ", 1)[1] + f" ({k.split()[0]})": v for k, v in sorted(totals.items()) if ": " in k})
+
+
+def _chain_row(name: str, c) -> None:
+    runs = c["runs"]
+    print(f"| {name} | {runs} | {c['score'] / runs:.3f} | {c['survivors']} | {c['runs with a dig-out']} "
+          f"| {c['seen hurt fire']} / {c['seen hurt police']} / {c['seen hurt ambulance']} of {c['civilians']} "
+          f"| {c['fire with a target']} of {c['fire brigades']} | {c['fire stuck door road']} / {c['fire stuck street']} "
+          f"| {c['fire reached']} | {c['digs']} | {c['ambulance reached']} | {c['loads']} | {c['unloads in a refuge']} |")
+
+
+def police_freezes(seeds: range) -> None:
+    """calib-1: runs whose police stops clearing for good by cycle 75, and how."""
+    from rcrs_adapter.sim.movement import is_frozen
+    from rcrs_adapter.sim.scenario import load_scenario
+
+    scenario = load_scenario(MAPS / "calibration" / "calib-1", map_dir=MAPS / "test" / "map",
+                             config_dir=MAPS / "test" / "config")
+    how = collections.Counter()
+    cleared = []
+    for seed in seeds:
+        env = RescueEnv(scenario, agents=factory, cycles=300)
+        observations = env.reset(seed=seed)
+        world = env.world
+        police = [a for a, agent in env.agents.items() if agent.kind == "police"]
+        start_cost, last_clear, trapped, late = None, 0, False, collections.Counter()
+        while not env.done:
+            cycle = env.time
+            if cycle == 3:
+                trapped = all(is_frozen(world, world.humans[p]) for p in police)
+            actions = {a: env.agents[a].act(o) for a, o in observations.items()}
+            before = {p: (world.humans[p].x, world.humans[p].y) for p in police}
+            cost = world.total_repair_cost()
+            observations = env.step(actions)
+            if start_cost is None:
+                start_cost = cost = world.total_repair_cost()
+            if world.total_repair_cost() < cost:
+                last_clear = cycle
+            if cycle > 250:
+                for p in police:
+                    kinds = [type(a).__name__ for a in actions[p] if not isinstance(a, (Speak, Subscribe))]
+                    moved = before[p] != (world.humans[p].x, world.humans[p].y)
+                    late[(kinds[0] if kinds else "none", moved)] += 1
+        cleared.append(start_cost - world.total_repair_cost())
+        if last_clear <= 75:
+            if trapped:
+                how["trapped inside debris from the start"] += 1
+            else:
+                (kind, moved), _ = late.most_common(1)[0]
+                how[{("Move", False): "a Move repeated without moving",
+                     ("ClearArea", False): "a ClearArea repeated that clears nothing"}.get((kind, moved), kind)] += 1
+    runs = len(cleared)
+    print(f"\n## calib-1, seeds {seeds.start}..{seeds.stop - 1}: police clearing over for good by cycle 75")
+    print(f"- in {sum(how.values())} of {runs} runs: {dict(how)}")
+    print(f"- cleared in 300 cycles: mean {np.mean(cleared):.0f} m², median {np.median(cleared):.0f} m² (real: 445)")
+
+
 def main(argv: list[str]) -> None:
+    if "--rescue-chain" in argv:  # --rescue-chain N [--what-if X]
+        what = argv[argv.index("--what-if") + 1] if "--what-if" in argv else ""
+        rescue_chain(int(argv[argv.index("--rescue-chain") + 1]), what)
+        return
+    if "--freezes" in argv:  # --freezes A:B
+        first, stop = map(int, argv[argv.index("--freezes") + 1].split(":"))
+        police_freezes(range(first, stop))
+        return
     if "--means" in argv:  # --means A:B : calibration means over seeds A..B-1
         first, stop = map(int, argv[argv.index("--means") + 1].split(":"))
         for name in ("calib-1", "calib-2"):
