@@ -14,9 +14,10 @@ Figures are recorded in ``docs/perf/agents.md``.
 
 Diagnostics (``docs/notes/default-team-diagnosis.md``):
 
-* ``--rescue-chain N``: the default team on the four score scenarios, with the runs of
-  ``rcrs experiment scores --seeds N`` (the scenario's own earthquake, N replicates and
-  the own-seed run), link by link of the rescue chain: civilians seen hurt, fire
+* ``--rescue-chain N``: the default team on the four score scenarios and the robustness
+  scenario, with the runs of ``rcrs experiment scores --seeds N`` and ``rcrs experiment
+  robustness --seeds N`` (the scenario's own earthquake, N replicates and the own-seed run;
+  robustness 500 cycles), link by link of the rescue chain: civilians seen hurt, fire
   brigades and ambulances with a target, cycles stuck on the way and what stops them,
   targets reached, digs, loads, survivors.
   ``--what-if channels|precision|doors`` (or several joined by ``+``) reruns it with one
@@ -267,10 +268,11 @@ def rescue_chain(replicates: int, what_if: str = "") -> None:
     from rcrs_adapter.sim.movement import FreeSpace
     from rcrs_adapter.sim.scenario import load_scenario
 
-    runs = experiment_runs("scores", seeds=replicates, agent_sets=("default",))
+    runs = [*experiment_runs("scores", seeds=replicates, agent_sets=("default",)),
+            *experiment_runs("robustness", seeds=replicates, agent_sets=("default",))]
     totals = collections.Counter()
     label = f" (what if: {what_if})" if what_if else ""
-    print(f"\n## Rescue chain of the default team, `rcrs experiment scores --seeds {replicates}` runs{label}")
+    print(f"\n## Rescue chain of the default team, `rcrs experiment scores|robustness --seeds {replicates}` runs{label}")
     print("| scenario | runs | score | survivors | runs with a dig-out | civilians seen hurt by FB / PF / AT "
           "| FB with a target | FB cycles stuck: door road / street | targets FBs reached | digs "
           "| targets ATs reached | loads | unloads in a refuge |")
@@ -280,7 +282,7 @@ def rescue_chain(replicates: int, what_if: str = "") -> None:
         for spec in runs:
             c = by_scenario[spec.scenario_name]
             scenario = load_scenario(spec.scenario, overrides={**dict(spec.overrides), **overrides})
-            env = RescueEnv(scenario, agents=factory)
+            env = RescueEnv(scenario, agents=factory, cycles=spec.cycles)
             observations = env.reset(seed=spec.run_seed)
             world = env.world
             free, doors = FreeSpace(world), _door_roads(world)
