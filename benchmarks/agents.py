@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import collections
 import contextlib
+import math
 import os
 import sys
 import tempfile
@@ -360,6 +361,7 @@ def police_freezes(seeds: range) -> None:
                              config_dir=MAPS / "test" / "config")
     how = collections.Counter()
     cleared = []
+    moves = collections.Counter()  # the police's moves after cycle 50, by clearance to debris
     for seed in seeds:
         env = RescueEnv(scenario, agents=factory, cycles=300)
         observations = env.reset(seed=seed)
@@ -371,9 +373,12 @@ def police_freezes(seeds: range) -> None:
             if cycle == 3:
                 trapped = all(is_frozen(world, world.humans[p]) for p in police)
             actions = {a: env.agents[a].act(o) for a, o in observations.items()}
-            before = {p: (world.humans[p].x, world.humans[p].y) for p in police}
+            before = {p: (world.humans[p].x, world.humans[p].y, world.humans[p].position) for p in police}
             cost = world.total_repair_cost()
             observations = env.step(actions)
+            if cycle > 50:
+                for p in police:
+                    _count_clearance(world, before[p], world.humans[p], moves)
             if start_cost is None:
                 start_cost = cost = world.total_repair_cost()
             if world.total_repair_cost() < cost:
@@ -381,7 +386,7 @@ def police_freezes(seeds: range) -> None:
             if cycle > 250:
                 for p in police:
                     kinds = [type(a).__name__ for a in actions[p] if not isinstance(a, (Speak, Subscribe))]
-                    moved = before[p] != (world.humans[p].x, world.humans[p].y)
+                    moved = before[p][:2] != (world.humans[p].x, world.humans[p].y)
                     late[(kinds[0] if kinds else "none", moved)] += 1
         cleared.append(start_cost - world.total_repair_cost())
         if last_clear <= 75:
@@ -395,6 +400,26 @@ def police_freezes(seeds: range) -> None:
     print(f"\n## calib-1, seeds {seeds.start}..{seeds.stop - 1}: police clearing over for good by cycle 75")
     print(f"- in {sum(how.values())} of {runs} runs: {dict(how)}")
     print(f"- cleared in 300 cycles: mean {np.mean(cleared):.0f} m², median {np.median(cleared):.0f} m² (real: 445)")
+    total = max(moves["moves"], 1)
+    print(f"- the police's {moves['moves']} moves after cycle 50: {moves['< 250'] / total:.0%} pass within 250 mm "
+          f"of a blockade outline, {moves['< 500'] / total:.0%} within 500 mm (its radius)")
+
+
+def _count_clearance(world, before, human, moves) -> None:
+    """Count a move (start to end of the cycle, straight) by its clearance to the
+    outlines of the blockades on the roads it starts and ends on."""
+    from shapely.geometry import LineString
+
+    x, y, start = before
+    if (x, y) == (human.x, human.y):
+        return
+    line = LineString([(x, y), (human.x, human.y)])
+    roads = {start, human.position} & set(world.areas)
+    clearance = min((world.blockades[b].polygon.exterior.distance(line)
+                     for r in roads for b in world.areas[r].blockades), default=math.inf)
+    moves["moves"] += 1
+    moves["< 250"] += clearance < 250
+    moves["< 500"] += clearance < 500
 
 
 def main(argv: list[str]) -> None:
