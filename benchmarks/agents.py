@@ -24,9 +24,11 @@ Diagnostics (``docs/notes/default-team-diagnosis.md``):
   rule changed *for the diagnosis only*: every agent subscribed to the channels
   ``DefaultChannelSubscriber`` picks (ADF subscribes to channel 1 only); damage seen
   exactly (``perception.los.precision.damage`` 1 instead of 50); no debris on the road
-  at a collapsed building's own door. None of these is the sample team's behaviour or
-  RCRS's physics; they measure what each link costs.
-* ``--freezes A:B``: calib-1 over seeds A..B-1: in how many runs the police stops
+  at a collapsed building's own door; ``body``: a mover stops where its body (radius)
+  first touches debris, not a radius short of where its centre line meets it (stricter
+  than traffic3, which lets bodies pass corners and slide along edges). None of these is
+  the sample team's behaviour or RCRS's physics; they measure what each link costs.
+* ``--freezes A:B [--what-if X]``: calib-1 over seeds A..B-1: in how many runs the police stops
   clearing for good by cycle 75, and how (trapped inside debris from the start, a
   ``Move`` repeated without moving, a ``ClearArea`` repeated that clears nothing).
 """
@@ -213,15 +215,15 @@ def _door_roads(world) -> dict:
 @contextlib.contextmanager
 def _what_if(what: str):
     """Diagnostic rule changes (see the module docstring); restored on exit."""
-    from rcrs_adapter.sim import collapse
+    from rcrs_adapter.sim import collapse, movement
     from rcrs_adapter.sim.agents import base
     from rcrs_adapter.sim.agents import messages as msg
 
     changes = {w for w in what.split("+") if w}
-    unknown = changes - {"channels", "precision", "doors"}
+    unknown = changes - {"channels", "precision", "doors", "body"}
     if unknown:
-        raise SystemExit(f"--what-if: unknown {sorted(unknown)} (channels, precision, doors)")
-    saved_init, saved_pieces = base.SampleAgent.__init__, collapse.debris_pieces
+        raise SystemExit(f"--what-if: unknown {sorted(unknown)} (channels, precision, doors, body)")
+    saved_init, saved_pieces, saved_sight = base.SampleAgent.__init__, collapse.debris_pieces, movement._sight
     if "channels" in changes:
         def init(self, *args, **kwargs):
             saved_init(self, *args, **kwargs)
@@ -232,10 +234,22 @@ def _what_if(what: str):
             return [(road, polygon) for road, polygon in saved_pieces(area, distance_mm, roads)
                     if not any(edge.neighbour == area.id for edge in road.edges)]
         collapse.debris_pieces = pieces
+    if "body" in changes:
+        def sight(debris, start, target, radius):
+            # stop where the mover's body first touches debris (its centre line against the
+            # debris grown by the radius), not a radius short of where the centre line meets it
+            # (a mover already that close walks by the usual rule, so it can step away)
+            if debris is None:
+                return target
+            grown = debris.buffer(radius, quad_segs=4)
+            if grown.contains(movement.shapely.points(start)):
+                return saved_sight(debris, start, target, radius)
+            return saved_sight(grown, start, target, 0.0)
+        movement._sight = sight
     try:
         yield {"perception.los.precision.damage": 1} if "precision" in changes else {}
     finally:
-        base.SampleAgent.__init__, collapse.debris_pieces = saved_init, saved_pieces
+        base.SampleAgent.__init__, collapse.debris_pieces, movement._sight = saved_init, saved_pieces, saved_sight
 
 
 def _stuck_reason(free, world, position, path, x, y) -> str:
@@ -427,9 +441,10 @@ def main(argv: list[str]) -> None:
         what = argv[argv.index("--what-if") + 1] if "--what-if" in argv else ""
         rescue_chain(int(argv[argv.index("--rescue-chain") + 1]), what)
         return
-    if "--freezes" in argv:  # --freezes A:B
+    if "--freezes" in argv:  # --freezes A:B [--what-if X]
         first, stop = map(int, argv[argv.index("--freezes") + 1].split(":"))
-        police_freezes(range(first, stop))
+        with _what_if(argv[argv.index("--what-if") + 1] if "--what-if" in argv else ""):
+            police_freezes(range(first, stop))
         return
     if "--means" in argv:  # --means A:B : calibration means over seeds A..B-1
         first, stop = map(int, argv[argv.index("--means") + 1].split(":"))
