@@ -772,6 +772,7 @@ class _MergePlan:
     position: dict[int, int]  # method -> position in its agent's sequence
     length: tuple[int, ...]  # methods per agent
     readers: dict[int, tuple[int, ...]]  # method -> plan methods that read it while running
+    late: dict[int, tuple[int, ...]]  # node -> methods reading its final state (keep it until they start)
     need_start: frozenset[int]  # nodes whose start / finish / ran the QAFs above read
     need_finish: frozenset[int]
     need_ran: frozenset[int]
@@ -788,15 +789,28 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
     plan = {k for seq in sequences for k in seq}
     readers: dict[int, set[int]] = {k: set() for k in plan}
     agent_of = {k: a for a, seq in enumerate(sequences) for k in seq}
+    position = {k: i for seq in sequences for i, k in enumerate(seq)}
+    late: dict[int, set[int]] = {}
     for k in plan:
         m = p.methods[k]
-        for e in m.gates + m.effects:
+        for e in m.gates:
             for j in plan.intersection(p.under[e.source]) if e.source >= 0 else ():
                 readers[j].add(k)
+        for e in m.effects:
+            if e.source < 0:
+                continue
+            src = plan.intersection(p.under[e.source])
+            if e.delay.max_value() <= 0 and all(_ends_before(p, sequences, agent_of, position, j, k) for j in src):
+                # everything below the source has ended when k starts: k reads the
+                # source's final state, which stays (not absorbed) until k started
+                late.setdefault(e.source, set()).add(k)
+                continue
+            for j in src:
+                readers[j].add(k)
         for j in plan.intersection(m.after):
-            # an earlier method of the same agent has finished by the time k could
-            # start (its agent is free no earlier): no need to remember when
-            if agent_of[j] != agent_of[k]:
+            # k waits for j's finish unless that is implied (see _ends_before: its
+            # agent is not free before j ended)
+            if not _ends_before(p, sequences, agent_of, position, j, k, own=False):
                 readers[j].add(k)
     parents: dict[int, list[int]] = {}
     for n, kids in enumerate(p.children):
@@ -858,6 +872,7 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
     quality_unread = frozenset(
         c for c, ps in parents.items()
         if len(ps) == 1 and p.qaf[ps[0]] == "q_seq_last" and c != p.children[ps[0]][-1] and c in need_r
+        and c not in late  # an NLE reads its quality
     )
     combines = tuple(
         n for n, _ in folds
@@ -870,6 +885,7 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
         position={k: i for seq in sequences for i, k in enumerate(seq)},
         length=tuple(len(seq) for seq in sequences),
         readers={k: tuple(sorted(v)) for k, v in readers.items()},
+        late={n: tuple(sorted(v)) for n, v in late.items()},
         need_start=frozenset(need_s), need_finish=frozenset(need_f), need_ran=frozenset(need_r),
         quality_unread=quality_unread,
         ordered=ordered,
@@ -878,6 +894,22 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
         parents={n: tuple(v) for n, v in parents.items()},
         supports={k: _merged_support(problem, k) for k in plan},
     )
+
+
+def _ends_before(problem: Problem, sequences: Sequence[Sequence[int]], agent_of: dict[int, int],
+                 position: dict[int, int], j: int, k: int, *, own: bool = True) -> bool:
+    """True when method ``j`` has ended (or been skipped) before method ``k`` starts
+    on every scenario where ``k`` runs: ``j`` comes earlier on ``k``'s agent, or an
+    earlier method of ``k``'s agent that cannot be skipped without waiting (no
+    enables gate) waits for ``j`` (``MethodInfo.after``), or (``own``) ``k`` itself
+    waits for ``j``."""
+    a = agent_of[k]
+    if agent_of[j] == a:
+        return position[j] < position[k]
+    if own and j in problem.methods[k].after:
+        return True
+    return any(j in problem.methods[r].after and not any(g.kind == "enables" for g in problem.methods[r].gates)
+               for r in sequences[a][: position[k]])
 
 
 def _disjoint(problem: Problem, nodes: Sequence[int], plan: set[int]) -> bool:
@@ -964,6 +996,8 @@ def execute_merged(problem: Problem, sequences: Sequence[Sequence[int]], *, limi
         step = _choose(problem, st, Scenarios(cur.weight, {}, {}, {}, {}), seqs, cur.ptr, cur.free, plan)
         if step is None:
             break
+        if step.stuck.any():  # a plan that waits forever: what is forgotten could matter
+            return None
         cols = np.arange(S)
         k_col = np.where(step.active, step.nxt[step.best, cols], -1)
         counts = np.where(k_col >= 0, size_of[np.maximum(k_col, 0)], 1)
@@ -1107,6 +1141,8 @@ def _combine(problem: Problem, st: _MergedState, mp: _MergePlan, cur: _Carried, 
                     comp[i] = _processed(mp, cur.ptr, k) & _all_processed(mp, cur.ptr, mp.readers[k])
             elif c in cur.folded:
                 comp[i] = cur.folded[c][4]
+            if c in mp.late:  # read later as it is: not to be combined before that
+                comp[i] &= _all_processed(mp, cur.ptr, mp.late[c])
         comp &= ~neutral & ~done_n
         multi = comp.sum(axis=0) >= 2
         if not multi.any():
@@ -1162,6 +1198,8 @@ def _absorb(problem: Problem, mp: _MergePlan, cur: _Carried, rows: dict[int, int
             if c is None:
                 return None
             out = c if out is None else out & c
+        if out is not None and node in mp.late:
+            out = out & _all_processed(mp, cur.ptr, mp.late[node])
         return out
 
     for n, a in cur.neutral.items():
