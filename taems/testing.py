@@ -19,7 +19,13 @@ The invariants, with times as the schedule states them (expected start and finis
     A method starts at or after its earliest start time and can finish by its
     deadline (its start plus its shortest possible duration), both intersected
     along its path from the root (SPEC 1.3). Its expected finish may be later: a
-    scheduler may take the chance that it finishes in time.
+    scheduler may take the chance that it finishes in time. The shortest duration
+    is the outcomes' shortest times the smallest factor the facilitates (and
+    hinders) NLEs on it could apply, ``max(0, 1 - p)`` for the largest
+    ``duration_power`` p of each whose source is in the schedule: they act with the
+    source's quality when the method starts (SPEC 7), which expected times do not
+    show. Methods below a ``q_seq_*`` task are exempt from the deadline: the task
+    earns only when every child ran, so one may run late for the others' sake.
 ``enables``
     A method below the target of an ``enables`` starts only once the source is active
     (plus the delay's expected value); a source that never runs enables nothing.
@@ -32,6 +38,17 @@ The invariants, with times as the schedule states them (expected start and finis
 A source task is *active* once it can have quality: for AND-like QAFs (``q_min``,
 ``q_sum_all``, ``q_seq_*``) when its last child is active, for the others when its
 first child is; a method when it finishes.
+
+Uncertain outcomes: where a scheduled method has several outcomes, or uncertain
+quality or duration, or an NLE a random delay or power, the expected times mix
+outcomes in which a method ran at different times or was skipped (an enabler that
+ended without quality, a disabler active first; a skipped method's times are when
+it was passed over). A method the schedule reports to earn (``method_quality``
+above 0) kept its window, enables and disables in the outcomes where it earned, and
+one below a ``q_seq_*`` task may run (or be passed over) for the task's sake, so
+``window``, ``enables``, ``disables`` and the ``q_seq_*`` order do not judge them; they judge every other
+method, and every method of a schedule whose outcomes are certain, on the expected
+times.
 
 Examples
 --------
@@ -149,6 +166,44 @@ def _covers(structure: TaskStructure, target: str) -> tuple[str, ...]:
     return structure.methods_under(target)
 
 
+def _under_sequence(structure: TaskStructure) -> set[str]:
+    """Methods below a child of a ``q_seq_*`` task: the task earns only when every
+    child ran, so running one late (for no quality of its own) can pay."""
+    out: set[str] = set()
+    for t in structure.tasks.values():
+        if QAF_ALIASES.get(t.qaf, t.qaf) in SEQUENCE_QAFS:
+            for k in structure.children(t.label):
+                out.update(_covers(structure, k))
+    return out
+
+
+def _uncertain(method: Method) -> bool:
+    outs = [o for o in method.outcomes if o.density > 0]
+    return len(outs) > 1 or any(not (o.quality.is_point() and o.duration.is_point()) for o in outs)
+
+
+def _duration_bounds(structure: TaskStructure, scheduled: set[str]) -> dict[str, float]:
+    """The smallest factor facilitates and hinders NLEs can put on each method's
+    duration: ``max(0, 1 - p r)`` and ``1 + p r`` over the powers ``p`` of each NLE
+    whose source has a method in the schedule, with ``r`` = Qs / Qs_max anywhere in
+    [0, 1] (SPEC 7: the source's quality when the target starts, unknown from
+    expected times)."""
+    out: dict[str, float] = {}
+    for n in structure.nles:
+        if n.kind not in ("facilitates", "hinders") or n.duration_power is None:
+            continue
+        if not scheduled.intersection(_covers(structure, n.source)):
+            continue
+        powers = n.duration_power.values
+        if n.kind == "facilitates":
+            low = max(0.0, 1.0 - max(0.0, float(powers.max())))
+        else:
+            low = max(0.0, 1.0 + min(0.0, float(powers.min())))
+        for m in _covers(structure, n.target):
+            out[m] = out.get(m, 1.0) * low
+    return out
+
+
 def schedule_problems(structure: TaskStructure, schedule: Any) -> list[Problem]:
     """Every invariant ``schedule`` breaks, in a fixed order (empty when it is sound).
 
@@ -197,17 +252,30 @@ def schedule_problems(structure: TaskStructure, schedule: Any) -> list[Problem]:
                 out.append(Problem("one-at-a-time", y, f"agent {a} runs {x} ({_num(begin[x])} to "
                                    f"{_num(end[x])}) and {y} ({_num(begin[y])} to {_num(end[y])}) at once"))
 
+    # outcomes are uncertain: a method that earns finished by its deadline, and started
+    # after its enablers and before its disablers, in the outcomes where it earned
+    earned = dict(zip(methods, tuple(getattr(schedule, "method_quality", ()) or ())))
+    uncertain = any(_uncertain(all_methods[m]) for m in methods) or any(
+        x is not None and not x.is_point() for n in structure.nles for x in (n.delay, n.duration_power))
+
+    in_sequence = _under_sequence(structure)
+
+    def excused(m: str) -> bool:
+        return uncertain and (earned.get(m, 0.0) > 0 or m in in_sequence)
+
     # windows
+    speedup = _duration_bounds(structure, set(methods))
     for m in methods:
         est, dl = structure.window(m)
-        if not _close_le(est, begin[m]):
+        if not _close_le(est, begin[m]) and not excused(m):
             out.append(Problem("window", m, f"{m} starts at {_num(begin[m])}, before its earliest "
                                f"start time {_num(est)}"))
         # durations are uncertain: the method must be able to make its deadline, that is
-        # finish by it with its shortest duration (its expected finish may be later)
-        shortest = min((o.duration.min_value() for o in all_methods[m].outcomes if o.density > 0),
-                       default=0.0)
-        if not _close_le(begin[m] + shortest, dl):
+        # finish by it with its shortest duration (its expected finish may be later), as
+        # short as a facilitation (or a negative hinders power) can make it
+        shortest = speedup.get(m, 1.0) * min(
+            (o.duration.min_value() for o in all_methods[m].outcomes if o.density > 0), default=0.0)
+        if not _close_le(begin[m] + shortest, dl) and not excused(m) and m not in in_sequence:
             out.append(Problem("window", m, f"{m} starts at {_num(begin[m])} and takes at least "
                                f"{_num(shortest)}: it cannot finish by its deadline {_num(dl)}"))
 
@@ -225,12 +293,12 @@ def schedule_problems(structure: TaskStructure, schedule: Any) -> list[Problem]:
                 if math.isinf(when):
                     out.append(Problem("enables", m, f"{m} runs, but its enabler {n.source} never "
                                        f"becomes active (enables {n.label})"))
-                elif not _close_le(when, begin[m]):
+                elif not _close_le(when, begin[m]) and not excused(m):
                     extra = f" + delay {_num(delay)}" if delay else ""
                     out.append(Problem("enables", m, f"{m} starts at {_num(begin[m])}, before its "
                                        f"enabler {n.source} is active at {_num(when - delay)}{extra} "
                                        f"(enables {n.label})"))
-            elif not math.isinf(when) and not _close_le(begin[m], when):
+            elif not math.isinf(when) and not _close_le(begin[m], when) and not excused(m):
                 out.append(Problem("disables", m, f"{m} starts at {_num(begin[m])}, after {n.source} "
                                    f"disabled it at {_num(when)} (disables {n.label})"))
 
@@ -251,7 +319,7 @@ def schedule_problems(structure: TaskStructure, schedule: Any) -> list[Problem]:
                 if not ms:
                     continue
                 first = min(ms, key=lambda x: begin[x])
-                if previous is not None and not _close_le(previous[1], begin[first]):
+                if previous is not None and not _close_le(previous[1], begin[first]) and not excused(first):
                     out.append(Problem("qaf", first, f"{t.label} is {qaf} but {first} (under {k}) "
                                        f"starts at {_num(begin[first])}, before {previous[0]} "
                                        f"finishes at {_num(previous[1])}"))

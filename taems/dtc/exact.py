@@ -9,7 +9,8 @@ lower E[D], lower E[C]) is kept, and the kept plans are rated relative to each o
 with the same criteria as :func:`taems.dtc.schedule` with ``alternatives=None``.
 
 Two reductions keep it honest and finite: methods that cannot earn quality are
-dropped as the scheduler drops them, and an alternative whose result cannot depend
+dropped as the scheduler drops them (its last steps, :func:`taems.dtc.schedule.settle`,
+run on each alternative's best order), and an alternative whose result cannot depend
 on order (one agent or no cross-agent enables, no windows, delays, facilitates,
 hinders, disables or order-sensitive QAFs) is evaluated in one order.
 """
@@ -22,7 +23,7 @@ from typing import Any
 from taems.dtc.criteria import resolve_criteria
 from taems.dtc.pipeline import rate_schedules
 from taems.dtc.problem import Problem, compile_problem
-from taems.dtc.schedule import FINAL_ENUM_LIMIT, Evaluation, all_orders, evaluate, order, plan_methods, prepare, refine
+from taems.dtc.schedule import FINAL_ENUM_LIMIT, Evaluation, all_orders, evaluate, order, prepare, settle
 from taems.dtc.types import Schedule
 from taems.errors import NoFeasibleSchedule
 from taems.model import qaf as qafs
@@ -136,23 +137,12 @@ def exact(
     for alt in all_alternatives(problem):
         methods = tuple(sorted(alt))
         prep = prepare(problem, methods)
-        best: Evaluation | None = None
-        for plan in _orders(problem, methods):
-            ev = evaluate(problem, plan, enum_limit=enum_limit, cache=cache)
-            if best is None or ev.key < best.key:
-                best = ev
-        assert best is not None
-        best = refine(problem, best, cache=cache)
-        dropped = list(prep.dropped)
-        weak = [k for k in plan_methods(best.plan) if best.run_probability[k] == 0]
-        if weak:
-            reduced = tuple(tuple(k for k in seq if k not in weak) for seq in best.plan)
-            ev = refine(problem, evaluate(problem, reduced, enum_limit=enum_limit, cache=cache), cache=cache)
-            if ev.key <= best.key:
-                best = ev
-                dropped.extend(weak)
+        evals = [evaluate(problem, plan, enum_limit=enum_limit, cache=cache) for plan in _orders(problem, methods)]
+        best = min(evals, key=lambda e: e.key)
+        # the scheduler's last steps: methods that never run dropped, the checks' repair
+        best, dropped = settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
         if best.plan in seen or not any(best.plan):
             continue  # as the scheduler: one schedule per plan, none for an empty plan
         seen.add(best.plan)
-        rows.append((methods, best, tuple(sorted(dropped))))
+        rows.append((methods, best, dropped))
     return rate_schedules(problem, rows, options)

@@ -46,7 +46,7 @@ from taems.dtc.propagate import propagate
 from taems.model import qaf as qafs
 from taems.model.distribution import DEFAULT_MAX_POINTS, Distribution
 
-__all__ = ["Evaluation", "evaluate", "order", "refine", "all_orders", "ENUM_LIMIT", "FINAL_ENUM_LIMIT", "plan_methods", "prepare"]
+__all__ = ["Evaluation", "evaluate", "order", "refine", "all_orders", "ENUM_LIMIT", "FINAL_ENUM_LIMIT", "plan_methods", "prepare", "settle"]
 
 #: Largest joint outcome space evaluated by full enumeration while searching orders.
 ENUM_LIMIT = 4096
@@ -638,6 +638,17 @@ def order(
 
         got, _ = _local_search(problem, prep, best.plan, exact_key, budget=n_exact - len(plans))
         best = min(evals, key=lambda e: e.key)
+    return settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
+
+
+def settle(
+    problem: Problem, prep: _Prepared, best: Evaluation, evals: list[Evaluation], *, enum_limit: int, cache: dict
+) -> tuple[Evaluation, tuple[int, ...]]:
+    """The last steps of ordering, shared with the exact reference: ``best`` (the best
+    of ``evals``, the evaluated orders of ``prep``'s methods) evaluated exactly where
+    possible, methods that never run dropped, then the checks' repair
+    (:func:`_repair`) unless another evaluated order breaks no rule and does better.
+    Returns the plan's evaluation and the methods dropped."""
     dropped = list(prep.dropped)
     best = refine(problem, best, cache=cache)
     # a method that can never run (or earn) and is no source is dropped as well

@@ -188,7 +188,9 @@ ENABLED_WITH_DELAY = """
 def test_an_enabled_method_never_starts_before_its_enabler_plus_delay() -> None:
     s = taems.loads(ENABLED_WITH_DELAY)
     found = _all_sound(s)
-    assert any("M1" in x.alternative for x in found)
+    # {M0, M1}: M1 adds nothing under q_max (it runs only once M0 has quality), so it
+    # goes, and the plan is {M0}'s; {M1} alone (no enabler) is no schedule at all
+    assert [x.methods for x in found] == [("M0",)] and found[0].expected_quality == 0.5
     for x in found:
         assert not schedule_problems(s, x)
         if "M1" in x.methods:
@@ -213,8 +215,8 @@ def test_schedules_of_generated_structures_keep_the_structural_rules(s: TaskStru
 
 
 def test_a_facilitated_method_that_earns_by_its_deadline_is_kept() -> None:
-    # M1 takes 4, 2 when M0 (done at 1) facilitates it fully; the window rule's shortest
-    # duration (4) ignores the facilitation, but M1 finishes at 3, by its deadline 3
+    # M1 takes 4, 2 when M0 (done at 1) facilitates it fully, so it finishes at 3, by its
+    # deadline 3; the window rule's shortest duration counts the facilitation (2)
     s = TaskStructure(forms=(
         Task("T0", qaf="q_sum", subtasks=("M0", "M1")),
         _m("M0", "T0"),
@@ -226,4 +228,4 @@ def test_a_facilitated_method_that_earns_by_its_deadline_is_kept() -> None:
     (best, *_) = schedule(s)
     assert best.methods == ("M0", "M1") and best.dropped == ()
     assert best.finish[1] == 3 and best.expected_quality == 10
-    assert [p.rule for p in schedule_problems(s, best)] == ["window"]
+    assert schedule_problems(s, best) == []

@@ -148,14 +148,7 @@ def test_moving_a_method_onto_another_of_its_agent_is_caught(data: st.DataObject
     assert "one-at-a-time" in rules(s, moved)
 
 
-@pytest.mark.xfail(
-    strict=False,
-    reason="taems.dtc keeps a method that earns by its deadline in some outcomes although its "
-    "expected start plus its shortest duration is past it (the window rule judges expectations "
-    "and ignores duration_power)",
-)
-# no shrinking: while the scheduler fails, shrinking the expected failure costs half a minute
-@settings(max_examples=60, deadline=None, database=None, phases=[Phase.generate],
+@settings(max_examples=60, deadline=None, database=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow])
 @given(st.data())
 def test_the_library_scheduler_passes_the_checks(data: st.DataObject) -> None:
@@ -170,3 +163,26 @@ def test_the_library_scheduler_passes_the_checks(data: st.DataObject) -> None:
         return
     for sched in found:
         check_schedule(s, sched)
+
+
+def test_the_window_rule_counts_facilitation() -> None:
+    # b takes 4 alone; a facilitates it with duration_power 0.5 (or up to 0.75), so it can
+    # take 2 (1): starting at 2 it can make a deadline of 4 (3), not one of 3.5 (2.5)
+    def structure(deadline: float, powers: Distribution) -> TaskStructure:
+        return TaskStructure(forms=(
+            Task("T", qaf="q_sum", subtasks=("a", "b")),
+            _m("a", "X", "T"),
+            _m("b", "X", "T", duration=4, deadline=deadline),
+            NLE("facilitates", "F", "a", "b", quality_power=Distribution.point(0), duration_power=powers),
+        ))
+
+    run = _schedule(("a", "X", 0, 2), ("b", "X", 2, 4))
+    half = Distribution.point(0.5)
+    assert rules(structure(4, half), run) == []
+    assert rules(structure(3.5, half), run) == ["window"]
+    spread = Distribution([0.25, 0.75], [0.5, 0.5])
+    assert rules(structure(3, spread), run) == []
+    assert rules(structure(2.5, spread), run) == ["window"]
+    # without its facilitator in the schedule, b takes at least 4
+    alone = _schedule(("b", "X", 2, 6))
+    assert rules(structure(4, half), alone) == ["window"]
