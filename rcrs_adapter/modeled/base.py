@@ -502,11 +502,12 @@ class ModeledAgent:
             self._cluster = clustering.areas(clustering.cluster_of(self.id))
         return self._cluster
 
-    def follow_target(self, kinds: Sequence[str]) -> EntityId | None:
+    def follow_target(self, kinds: Sequence[str], within: int = 0) -> EntityId | None:
         """The area where the teammate of ``kinds`` seen most recently was last seen,
-        or None when one is within half the voice range now (or none is known):
-        where to go to hear the team's messages. A teammate not found where it was
-        last seen is dropped (the memory marks it missing) until seen again."""
+        or None when one is within half the voice range now (or none is known, or,
+        with ``within`` > 0, none was seen in the last ``within`` cycles): where to
+        go to hear the team's messages. A teammate not found where it was last seen
+        is dropped (the memory marks it missing) until seen again."""
         best: tuple[int, float, EntityId] | None = None
         dist = self.router.distances(self.position)
         for view in self.memory.humans.values():
@@ -515,7 +516,7 @@ class ModeledAgent:
             if view.id in self.memory.missing:
                 continue
             seen = self.memory.last_seen.get(view.id)
-            if seen is None:
+            if seen is None or (within > 0 and self.time - seen > within):
                 continue
             if seen == self.time and math.hypot(view.x - self.point[0], view.y - self.point[1]) <= self.voice_range_mm / 2:
                 return None

@@ -80,6 +80,9 @@ class ModeledConfig:
     #: range, so it hears their requests; ``fire`` or ``ambulance``: that kind
     #: only), then the nearest road never seen.
     idle_order: tuple[str, ...] = ("refuge", "civilian", "teammate")
+    #: ``modeled.pf.follow_cycles``: the PF follows only teammates seen in the last
+    #: this many cycles (0: however long ago, at the place it last saw them).
+    follow_cycles: int = 0
 
     # --- every modeled agent ---------------------------------------------------------
     #: ``modeled.stuck_cycles``: a moving agent whose position has not changed for
@@ -176,6 +179,7 @@ _KEY_OF_FIELD = {
     "idle": "pf.idle",
     "own_road": "pf.own_road",
     "idle_order": "pf.idle_order",
+    "follow_cycles": "pf.follow_cycles",
     "stuck_cycles": "stuck_cycles",
     "give_up_after": "give_up_after",
     "give_up_cycles": "give_up_cycles",

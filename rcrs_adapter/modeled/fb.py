@@ -11,6 +11,10 @@ from rcrs_adapter.sim.api import Command, EntityId, HumanView, Rescue
 
 __all__ = ["FireBrigade", "cycles_left"]
 
+#: RCRS's perception.los.precision.hp and .damage: what an agent sees is rounded so
+_HP_PRECISION = 1000.0
+_DAMAGE_PRECISION = 50.0
+
 
 class FireBrigade(ModeledAgent):
     kind = "fire"
@@ -100,7 +104,10 @@ class FireBrigade(ModeledAgent):
         to_refuge = self.router.distances(c.position)
         carry = min((to_refuge[r] for r in self.static_map.refuges() if r in to_refuge), default=0.0)
         needed = since + eta + c.buriedness + carry / self.config.travel_mm_per_cycle
-        return cycles_left(c.hp, c.damage, self.config.damage_growth) > needed
+        # perception rounds hp to 1000 and damage to 50: take the kindest reading,
+        # so only a civilian that is surely past saving is passed over
+        hp, damage = c.hp + _HP_PRECISION / 2, max(0.0, c.damage - _DAMAGE_PRECISION / 2)
+        return cycles_left(hp, damage, self.config.damage_growth) > needed
 
 
     def _announce_buried(self) -> None:

@@ -241,9 +241,9 @@ class PoliceForce(ModeledAgent):
         target = None
         if self.config.idle == "follow":
             steps = {"refuge": self._refuge_target, "civilian": self._civilian_target,
-                     "teammate": lambda: self.follow_target(("fire", "ambulance")),
-                     "fire": lambda: self.follow_target(("fire",)),
-                     "ambulance": lambda: self.follow_target(("ambulance",))}
+                     "teammate": lambda: self.follow_target(("fire", "ambulance"), self.config.follow_cycles),
+                     "fire": lambda: self.follow_target(("fire",), self.config.follow_cycles),
+                     "ambulance": lambda: self.follow_target(("ambulance",), self.config.follow_cycles)}
             for step in self.config.idle_order:
                 target = steps[step]()
                 if target is not None:

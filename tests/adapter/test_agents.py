@@ -178,3 +178,14 @@ def test_pf_idle_order_is_a_config_key():
     assert ModeledConfig.from_mapping({"modeled.pf.idle_order": "teammate,refuge"}).idle_order == ("teammate", "refuge")
     with pytest.raises(ValueError, match="idle_order"):
         ModeledConfig.from_mapping({"modeled.pf.idle_order": "refuge,nap"})
+
+
+def test_pf_follows_only_teammates_seen_lately_with_follow_cycles():
+    fb_view = HumanView(102, "fire", 4, 70000, 4000, 10000, 0, 0)
+    targets = {}
+    for cycles in (0, 5):
+        pf = PoliceForce(100, _with(SMAP, **{"modeled.pf.follow_cycles": str(cycles)}), 0)
+        pf.act(obs(3, me(100, "police", 1, 5000, 4000), fb_view))
+        pf.act(obs(20, me(100, "police", 1, 5000, 4000)))
+        targets[cycles] = pf.follow_target(("fire",), pf.config.follow_cycles)
+    assert targets == {0: 4, 5: None}
