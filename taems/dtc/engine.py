@@ -717,13 +717,41 @@ class _MergedState(_State):
             return f[0], f[1], f[2], f[3]
         neutral = self.neutral.get(node)
         if neutral is not None and self.live[node]:
-            kids = [self.node_state(c, t) for c in self.p.children[node]]
-            got = self._combine_kids(node, _neutralise(self.p.qaf[node], kids, neutral))
+            got = self._neutral_state(node, [self.node_state(c, t) for c in self.p.children[node]], neutral)
         else:
             got = super().node_state(node, t)
         if f is None or not f[4].any():
             return got
         return tuple(np.where(f[4], x, y) for x, y in zip(f[:4], got))  # type: ignore[return-value]
+
+    def _neutral_state(self, node: int, states: list, neutral: NDArray[np.bool_]):
+        """State of a task some of whose children were combined into another
+        (``_combine``): those count as the QAF's identity and as not run, except that
+        for ``q_seq_*`` they count as run in order, and the task earns nothing where a
+        combined child did not run (``neutral[-1]``)."""
+        qaf = self.p.qaf[node]
+        ident = np.inf if qaf in ("q_min", "q_seq_min") else 0.0
+        kids = []
+        executed = []
+        for i, (q, st, fi, r) in enumerate(states):
+            n = neutral[i]
+            executed.append(r | n)
+            kids.append((np.where(n, ident, q), st, fi, r & ~n))
+        if qaf not in qafs.SEQUENCE:
+            return super()._combine_kids(node, kids)
+        p = self.p
+        q = np.array([k[0] * w for k, w in zip(kids, p.child_weights[node])])
+        quality = np.where(neutral[-1], 0.0, qafs.accumulate(qaf, q, executed=np.array(executed)))
+        rn = np.array([k[3] for k in kids])
+        st = np.array([k[1] for k in kids])
+        fi = np.array([k[2] for k in kids])
+        anyran = rn.any(axis=0)
+        return (
+            np.asarray(quality),
+            np.where(anyran, np.where(rn, st, np.inf).min(axis=0), np.inf),
+            np.where(anyran, np.where(rn, fi, 0.0).max(axis=0), 0.0),
+            anyran,
+        )
 
     def _combine_kids(self, node: int, states: list) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
         if node not in self.ordered:
@@ -747,21 +775,6 @@ class _MergedState(_State):
 #: QAFs whose children, once done, can be combined into one of them (``_combine``).
 _DECOMPOSABLE = {"q_min": np.minimum, "q_max": np.maximum, "q_sum": np.add,
                  "q_seq_min": np.minimum, "q_seq_max": np.maximum, "q_seq_sum": np.add}
-
-
-def _neutralise(qaf: str, states: list, neutral: NDArray[np.bool_]) -> list:
-    """Children's states with the ones combined into another replaced by the QAF's
-    identity (for ``q_seq_*`` they count as having run, in order)."""
-    ident = np.inf if qaf in ("q_min", "q_seq_min") else 0.0
-    seq = qaf in qafs.SEQUENCE
-    out = []
-    for i, (q, s, f, r) in enumerate(states):
-        n = neutral[i]
-        if n.any():
-            q = np.where(n, ident, q)
-            r = np.where(n, seq, r)
-        out.append((q, s, f, r))
-    return out
 
 
 @dataclass(frozen=True)
@@ -878,7 +891,7 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
         n for n, _ in folds
         if p.qaf[n] in _DECOMPOSABLE and all(w == 1 for w in p.child_weights[n]) and len(p.children[n]) > 1
         and (p.qaf[n] not in qafs.SEQUENCE
-             or (n in ordered and not {n} & (need_s | need_f | need_r)))
+             or n in ordered)
     )
     return _MergePlan(
         agent={k: a for a, seq in enumerate(sequences) for k in seq},
@@ -977,7 +990,7 @@ def execute_merged(problem: Problem, sequences: Sequence[Sequence[int]], *, limi
     cur = _Carried(np.ones(1), np.zeros((A, 1), dtype=np.int64), np.zeros((A, 1)), np.zeros(1), np.zeros(1),
                    {name: np.zeros((P, 1), dtype=bool if name == "ran" else np.float64)
                     for name in ("ran", "start", "finish", "quality")}, {},
-                   {n: np.zeros((len(problem.children[n]), 1), dtype=bool) for n in mp.combines})
+                   {n: np.zeros((len(problem.children[n]) + 1, 1), dtype=bool) for n in mp.combines})
     sums = {name: dict.fromkeys(ms, 0.0) for name in ("start", "finish", "method_quality", "run_probability")}
     M = len(problem.methods)
     size_of = np.zeros(M, dtype=np.int64)
@@ -1143,14 +1156,14 @@ def _combine(problem: Problem, st: _MergedState, mp: _MergePlan, cur: _Carried, 
                 comp[i] = cur.folded[c][4]
             if c in mp.late:  # read later as it is: not to be combined before that
                 comp[i] &= _all_processed(mp, cur.ptr, mp.late[c])
-        comp &= ~neutral & ~done_n
+        comp &= ~neutral[:-1] & ~done_n
         multi = comp.sum(axis=0) >= 2
         if not multi.any():
             continue
         states = [st.node_state(c, np.inf) if comp[i].any() else None for i, c in enumerate(kids)]
         op = _DECOMPOSABLE[p.qaf[n]]
         seq = p.qaf[n] in qafs.SEQUENCE
-        q = s0 = f0 = r = None
+        q = s0 = f0 = r = allr = None
         for i, x in enumerate(states):
             if x is None:
                 continue
@@ -1158,14 +1171,16 @@ def _combine(problem: Problem, st: _MergedState, mp: _MergePlan, cur: _Carried, 
             xq, xs, xf, xr = (np.asarray(v) + np.zeros(S, dtype=np.asarray(v).dtype) for v in x)
             if q is None:
                 q, s0, f0 = np.where(c, xq, np.nan), np.where(c & xr, xs, np.inf), np.where(c & xr, xf, 0.0)
-                r = np.where(c, xr, seq)
+                r, allr = c & xr, ~c | xr
                 continue
             q = np.where(c, np.where(np.isnan(q), xq, op(q, xq)), q)
             s0 = np.where(c & xr, np.minimum(s0, xs), s0)
             f0 = np.where(c & xr, np.maximum(f0, xf), f0)
-            r = np.where(c, (r & xr) if seq else (r | xr), r)
-        if seq:
-            q = np.where(r, q, 0.0)
+            r = r | (c & xr)
+            allr = allr & (~c | xr)
+        if seq:  # a combined child that did not run: the task earns nothing
+            q = np.where(allr, q, 0.0)
+            neutral[-1] |= multi & ~allr
         s0 = np.where(r & np.isfinite(s0), s0, 0.0)
         slot = np.argmax(comp, axis=0)
         for i, c in enumerate(kids):
