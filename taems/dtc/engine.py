@@ -297,13 +297,20 @@ class _State:
         fi = np.array([s[2] for s in states])
         rn = np.array([s[3] for s in states])
         quality = qafs.accumulate(p.qaf[node], q, start=st, finish=fi, executed=rn)
-        anyran = rn.any(axis=0)
-        return (
-            np.asarray(quality),
-            np.where(anyran, np.where(rn, st, np.inf).min(axis=0), np.inf),
-            np.where(anyran, np.where(rn, fi, 0.0).max(axis=0), 0.0),
-            anyran,
-        )
+        return _task_state(quality, st, fi, rn)
+
+
+def _task_state(quality: Array, st: Array, fi: Array, rn: NDArray[np.bool_]) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
+    """A task's (quality, start, finish, ran) from its QAF value and its children's
+    start, finish and ran rows: it starts with its first child that ran, finishes
+    with its last."""
+    anyran = rn.any(axis=0)
+    return (
+        np.asarray(quality),
+        np.where(anyran, np.where(rn, st, np.inf).min(axis=0), np.inf),
+        np.where(anyran, np.where(rn, fi, 0.0).max(axis=0), 0.0),
+        anyran,
+    )
 
 
 def _value(scen: Scenarios, key: tuple[int, int, str], dist: Distribution) -> Array | float:
@@ -745,13 +752,7 @@ class _MergedState(_State):
         rn = np.array([k[3] for k in kids])
         st = np.array([k[1] for k in kids])
         fi = np.array([k[2] for k in kids])
-        anyran = rn.any(axis=0)
-        return (
-            np.asarray(quality),
-            np.where(anyran, np.where(rn, st, np.inf).min(axis=0), np.inf),
-            np.where(anyran, np.where(rn, fi, 0.0).max(axis=0), 0.0),
-            anyran,
-        )
+        return _task_state(quality, st, fi, rn)
 
     def _combine_kids(self, node: int, states: list) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
         if node not in self.ordered:
@@ -763,13 +764,7 @@ class _MergedState(_State):
         quality = qafs.accumulate(p.qaf[node], q, executed=rn)
         st = np.array([s[1] for s in states])
         fi = np.array([s[2] for s in states])
-        anyran = rn.any(axis=0)
-        return (
-            np.asarray(quality),
-            np.where(anyran, np.where(rn, st, np.inf).min(axis=0), np.inf),
-            np.where(anyran, np.where(rn, fi, 0.0).max(axis=0), 0.0),
-            anyran,
-        )
+        return _task_state(quality, st, fi, rn)
 
 
 #: QAFs whose children, once done, can be combined into one of them (``_combine``).
