@@ -171,12 +171,16 @@ def sample_scenarios(problem: Problem, plan_methods: Sequence[int], *, rng: np.r
 class _Rows:
     """Rows of a (plan methods x scenarios) array, indexed by method index."""
 
-    __slots__ = ("a", "row")
+    __slots__ = ("a", "row", "views")
 
     def __init__(self, a: NDArray, row: dict[int, int]) -> None:
         self.a, self.row = a, row
+        self.views = {k: a[i] for k, i in row.items()}  # one row view per method
 
     def __getitem__(self, k: int | Sequence[int]) -> NDArray:
+        got = self.views.get(k) if isinstance(k, int) else None
+        if got is not None:
+            return got
         if isinstance(k, (int, np.integer)):
             return self.a[self.row[int(k)]]
         return self.a[[self.row[j] for j in k]]
@@ -204,8 +208,13 @@ class _State:
         for name, arr in self.arrays.items():
             setattr(self, name, _Rows(arr, self.index))
         self.size = size
-        self.live = [bool(plan_methods.intersection(u)) for u in problem.under]
+        key = ("live", frozenset(plan_methods))
+        live = problem.memo.get(key)
+        if live is None:
+            live = problem.memo[key] = [bool(plan_methods.intersection(u)) for u in problem.under]
+        self.live = live
         self._below: dict[int, list[int]] = {}
+        self._after: dict[int, list[int]] = {}
         self._const: dict[str, NDArray] = {}
 
     def const(self, name: str) -> NDArray:
@@ -216,6 +225,13 @@ class _State:
                    "false": lambda n: np.zeros(n, dtype=bool)}[name](self.size)
             got.setflags(write=False)
             self._const[name] = got
+        return got
+
+    def after_rows(self, k: int) -> list[int]:
+        """Rows of the plan's methods that method ``k`` waits for (``MethodInfo.after``)."""
+        got = self._after.get(k)
+        if got is None:
+            got = self._after[k] = [self.index[j] for j in self.p.methods[k].after if j in self.in_plan]
         return got
 
     def below(self, node: int) -> list[int]:
@@ -398,8 +414,7 @@ def _choose(
             mask = None if len(ks) == 1 else nxt[a] == k
             m = problem.methods[k]
             t = np.maximum(free[a], m.est)
-            never = np.zeros(S, dtype=bool)
-            until = free[a].copy()
+            never = until = None
             for j, g in enumerate(m.gates):
                 if g.kind != "enables":
                     continue
@@ -407,12 +422,18 @@ def _choose(
                 t = np.maximum(t, act + _value(scen, (k, j, "delay"), g.delay))
                 nv = st.never_active(g.source)
                 if nv.any():
-                    never |= nv
+                    if never is None:
+                        never, until = nv.copy(), free[a]
+                    else:
+                        never |= nv
                     until = np.maximum(until, np.where(nv, st.known_until(g.source), 0.0))
-            for j in m.after:
-                if j in plan:
-                    t = np.maximum(t, np.where(st.processed[j], st.finish[j], np.inf))
-            c = np.where(never, until, t)
+            rows = st.after_rows(k)
+            if rows:
+                t = np.maximum(t, np.where(st.arrays["processed"][rows], st.arrays["finish"][rows], np.inf).max(axis=0))
+            if never is None:
+                never, c = st.const("false"), t
+            else:
+                c = np.where(never, until, t)
             if mask is None:  # every scenario's next method is k
                 cand[a] = c
                 skip[a] = never
@@ -498,12 +519,14 @@ def _process(
     sk = mask & skipped
     st.processed[k] |= mask
     st.ran[k] |= runs
-    st.start[k] = np.where(mask, when, st.start[k])
-    st.finish[k] = np.where(runs, fin, np.where(sk, when, st.finish[k]))
-    meets = fin <= m.deadline + _EPS
-    st.quality[k] = np.where(runs, np.where(meets, q, 0.0), st.quality[k])
-    st.cost[k] = np.where(runs, c, st.cost[k])
-    free[:] = np.where(runs, fin, np.where(sk, when, free))
+    np.copyto(st.start[k], when, where=mask)
+    finish = st.finish[k]
+    np.copyto(finish, when, where=sk)
+    np.copyto(finish, fin, where=runs)
+    np.copyto(st.quality[k], np.where(fin <= m.deadline + _EPS, q, 0.0), where=runs)
+    np.copyto(st.cost[k], c, where=runs)
+    np.copyto(free, when, where=sk)
+    np.copyto(free, fin, where=runs)
 
 
 # -- one scenario, in plain Python ----------------------------------------------------------
