@@ -215,6 +215,7 @@ class _State:
         self.live = live
         self._below: dict[int, list[int]] = {}
         self._after: dict[int, list[int]] = {}
+        self._leaves: dict[int, tuple[list[int], NDArray] | None] = {}
         self._const: dict[str, NDArray] = {}
 
     def const(self, name: str) -> NDArray:
@@ -303,6 +304,14 @@ class _State:
         kids = p.children[node]
         if not kids or not self.live[node]:
             return self.const("zeros"), self.const("infs"), self.const("zeros"), self.const("false")
+        if isinstance(t, float) and t == np.inf:
+            leaves = self._leaf_rows(node)
+            if leaves is not None:  # children are methods: their rows as they are
+                rows, w = leaves
+                a = self.arrays
+                rn = a["ran"][rows]
+                return self._combine_arrays(node, a["quality"][rows] * w, np.where(rn, a["start"][rows], np.inf),
+                                            np.where(rn, a["finish"][rows], 0.0), rn)
         return self._combine_kids(node, [self.node_state(c, t) for c in kids])
 
     def _combine_kids(self, node: int, states: list) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
@@ -312,8 +321,25 @@ class _State:
         st = np.array([s[1] for s in states])
         fi = np.array([s[2] for s in states])
         rn = np.array([s[3] for s in states])
-        quality = qafs.accumulate(p.qaf[node], q, start=st, finish=fi, executed=rn)
+        return self._combine_arrays(node, q, st, fi, rn)
+
+    def _combine_arrays(self, node: int, q: Array, st: Array, fi: Array, rn: NDArray[np.bool_]):
+        """:meth:`_combine_kids` on (children, scenarios) arrays (``q`` weighted)."""
+        quality = qafs.accumulate(self.p.qaf[node], q, start=st, finish=fi, executed=rn)
         return _task_state(quality, st, fi, rn)
+
+    def _leaf_rows(self, node: int) -> tuple[list[int], NDArray] | None:
+        """Rows and weights of ``node``'s children when they are all methods of the plan."""
+        got = self._leaves.get(node, False)
+        if got is False:
+            p = self.p
+            kids = p.children[node]
+            ks = [p.method_of_node[c] if p.is_method[c] else -1 for c in kids]
+            got = None
+            if all(k >= 0 and k in self.in_plan for k in ks):
+                got = ([self.index[k] for k in ks], np.array(p.child_weights[node], dtype=np.float64)[:, None])
+            self._leaves[node] = got
+        return got
 
 
 def _task_state(quality: Array, st: Array, fi: Array, rn: NDArray[np.bool_]) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
@@ -777,17 +803,11 @@ class _MergedState(_State):
         fi = np.array([k[2] for k in kids])
         return _task_state(quality, st, fi, rn)
 
-    def _combine_kids(self, node: int, states: list) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
+    def _combine_arrays(self, node: int, q: Array, st: Array, fi: Array, rn: NDArray[np.bool_]):
         if node not in self.ordered:
-            return super()._combine_kids(node, states)
+            return super()._combine_arrays(node, q, st, fi, rn)
         # q_seq_* whose order holds by construction: its children's times are not compared
-        p = self.p
-        q = np.array([s[0] * w for s, w in zip(states, p.child_weights[node])])
-        rn = np.array([s[3] for s in states])
-        quality = qafs.accumulate(p.qaf[node], q, executed=rn)
-        st = np.array([s[1] for s in states])
-        fi = np.array([s[2] for s in states])
-        return _task_state(quality, st, fi, rn)
+        return _task_state(qafs.accumulate(self.p.qaf[node], q, executed=rn), st, fi, rn)
 
 
 #: QAFs whose children, once done, can be combined into one of them (``_combine``).
