@@ -367,14 +367,15 @@ def write_outputs(summary: Mapping[str, Any], out: Path, rows: Sequence[Mapping[
         w = csv.writer(fh)
         if summary["experiment"] == "scores":
             w.writerow(["configuration", "agents", "mean", "ci95_low", "ci95_high", "runs", "improvement",
-                        "paper", "own_seed"])
+                        "paper", "own_seed", "improvement_note"])
             for c in summary["configurations"]:
                 for agents in AGENT_SETS:
                     s = c[agents]
                     paper = c.get("paper", {}).get(agents)
                     own = c.get("own_seed", {}).get(agents, {}).get("score_paper")
                     w.writerow([c["name"], agents, s["mean"], s["ci95"][0], s["ci95"][1], s["runs"],
-                                c["improvement"] if agents == "modeled" else "", paper, own])
+                                c["improvement"] if agents == "modeled" else "", paper, own,
+                                c["improvement_note"] if agents == "modeled" else ""])
         else:
             w.writerow(["milestone", "agents", "mean", "ci95_low", "ci95_high", "cv", "runs", "never_reached",
                         "own_seed", "paper"])

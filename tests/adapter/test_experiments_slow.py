@@ -25,13 +25,13 @@ def test_modeled_beats_default_in_every_configuration(scores):
         assert c["own_seed"]["modeled"]["score_paper"] >= c["own_seed"]["default"]["score_paper"]
 
 
-@pytest.mark.xfail(reason="world variance between seeds (which civilians the earthquake buries) makes the "
-                          "unpaired intervals overlap, and configurations 3 and 4 fall short of the paper's "
-                          "margins: see docs/experiments.md", strict=False)
+@pytest.mark.xfail(reason="with the scenarios' own earthquake the default team scores 0 in every run, so the "
+                          "improvement is undefined (null) and the margins cannot be met as ratios; the modeled "
+                          "team's absolute scores are far below the paper's: see docs/experiments.md", strict=False)
 def test_the_papers_margins_with_separate_intervals(scores):
     for c in scores["configurations"]:
         paper_d, paper_m = PAPER_SCORES[c["name"]]
-        assert c["improvement"] >= paper_m / paper_d - 1, c["name"]
+        assert c["improvement"] is not None and c["improvement"] >= paper_m / paper_d - 1, c["name"]
         assert not c["intervals_overlap"], c["name"]
 
 
