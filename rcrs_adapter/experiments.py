@@ -28,6 +28,7 @@ import concurrent.futures as cf
 import csv
 import math
 from collections.abc import Callable, Mapping, Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -103,11 +104,15 @@ def experiment_runs(
     agent_sets: Sequence[str] = AGENT_SETS,
     own_seed: bool = True,
     fixed_earthquake: bool = True,
+    overrides: Mapping[str, str] | None = None,
 ) -> list[RunSpec]:
     """Every run of ``experiment`` (``robustness`` or ``scores``). With
     ``fixed_earthquake`` (the default), every run of a scenario has its own
     earthquake (``collapse.seed`` = its ``random.seed``) and the replicates vary the
-    rest; without it the replicate seed draws the earthquake too."""
+    rest; without it the replicate seed draws the earthquake too. ``overrides``
+    (config keys, e.g. a ``modeled.*`` option) go into every run, which keeps the
+    seed it has without them: the same worlds, so a variant compares run by run
+    with the plain experiment (its rows are told apart by their configuration)."""
     base = scenarios or scenarios_dir()
     if experiment == "robustness":
         names: Sequence[str] = (ROBUSTNESS_SCENARIO,)
@@ -124,12 +129,14 @@ def experiment_runs(
         scenario_seed = _own_seed(path)
         own = scenario_seed if own_seed else None
         fixed = (("collapse.seed", str(scenario_seed)),) if fixed_earthquake else ()
+        extra = tuple(sorted((overrides or {}).items()))
         for agents in agent_sets:
             tags = (("experiment", experiment), ("fixed_earthquake", fixed_earthquake))
             for rep in range(seeds):
-                runs.append(RunSpec(str(path), agents, rep, fixed, cycles, name=name, tags=tags))
+                plain = RunSpec(str(path), agents, rep, fixed, cycles, name=name, tags=tags)
+                runs.append(replace(plain, overrides=fixed + extra, seed=plain.run_seed) if extra else plain)
             if own is not None:
-                runs.append(RunSpec(str(path), agents, OWN_SEED, fixed, cycles, name=name, seed=own, tags=tags))
+                runs.append(RunSpec(str(path), agents, OWN_SEED, fixed + extra, cycles, name=name, seed=own, tags=tags))
     return runs
 
 
@@ -144,12 +151,13 @@ def run_experiment(
     progress: bool = False,
     on_result: Callable[[dict[str, Any]], None] | None = None,
     fixed_earthquake: bool = True,
+    overrides: Mapping[str, str] | None = None,
 ) -> dict[str, Any]:
     """Run (or resume) ``experiment`` and return its summary; with ``out``, write
-    ``rows.jsonl``, ``table.csv`` and ``figure.png`` there. ``fixed_earthquake``:
-    see :func:`experiment_runs`."""
+    ``rows.jsonl``, ``table.csv`` and ``figure.png`` there. ``fixed_earthquake`` and
+    ``overrides``: see :func:`experiment_runs`."""
     runs = experiment_runs(experiment, seeds=seeds, scenarios=scenarios, cycles=cycles,
-                           fixed_earthquake=fixed_earthquake)
+                           fixed_earthquake=fixed_earthquake, overrides=overrides)
     rows_path = None
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
@@ -163,6 +171,7 @@ def run_experiment(
     summary = summarise_robustness(rows) if experiment == "robustness" else summarise_scores(rows)
     summary["seeds"] = seeds
     summary["fixed_earthquake"] = fixed_earthquake
+    summary["overrides"] = dict(sorted((overrides or {}).items()))
     if out is not None:
         write_outputs(summary, out, rows)
     return summary

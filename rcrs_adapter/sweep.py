@@ -130,6 +130,8 @@ def run_one(spec: RunSpec) -> Row:
     overrides = dict(spec.overrides)
     # agents first: an agent set may declare config keys the overrides use
     factory = resolve_agents(spec.agents)
+    if any(key.startswith("modeled.") for key in overrides):
+        import rcrs_adapter.modeled  # noqa: F401 - declares the modeled.* keys, whichever team runs
     scenario = load_scenario(spec.scenario, overrides=overrides or None)
     result = run_episode(scenario, factory, seed=spec.run_seed, cycles=spec.cycles)
     row: Row = _result_fields(result)

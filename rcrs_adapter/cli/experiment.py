@@ -31,6 +31,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--format", choices=("text", "json"), default="text")
     p.add_argument("--scenarios", type=Path, metavar="DIR", help="the scenario folders (default examples/scenarios)")
     p.add_argument("--cycles", type=int, metavar="N", help="override the horizon (for quick looks)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="a config key for every run (repeatable), e.g. a modeled.* option; the runs keep "
+                        "the experiment's seeds, so the variant meets the same worlds")
     quake = p.add_mutually_exclusive_group()
     quake.add_argument("--fixed-earthquake", dest="fixed_earthquake", action="store_true", default=True,
                        help="hold each scenario's own earthquake (collapse.seed = its random.seed) across "
@@ -48,6 +51,13 @@ def run(args: argparse.Namespace) -> int:
     if args.seeds < 1:
         print("rcrs experiment: error: --seeds must be at least 1", file=sys.stderr)
         return 2
+    overrides = {}
+    for item in args.overrides:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            print(f"rcrs experiment: error: --set expects KEY=VALUE, got {item!r}", file=sys.stderr)
+            return 2
+        overrides[key.strip()] = value.strip()
     try:
         with executor_from_args(args) as ex:
             summary = run_experiment(
@@ -59,6 +69,7 @@ def run(args: argparse.Namespace) -> int:
                 cycles=args.cycles,
                 progress=True,
                 fixed_earthquake=args.fixed_earthquake,
+                overrides=overrides,
             )
     except (SimError, OSError, ValueError) as err:
         print(f"rcrs experiment: error: {err}", file=sys.stderr)

@@ -199,3 +199,22 @@ def test_cli_varies_the_earthquake_only_when_asked():
     assert parser.parse_args(["experiment", "scores"]).fixed_earthquake is True
     assert parser.parse_args(["experiment", "scores", "--vary-earthquake"]).fixed_earthquake is False
     assert parser.parse_args(["experiment", "scores", "--fixed-earthquake"]).fixed_earthquake is True
+
+
+def test_overrides_keep_the_experiments_seeds_and_are_told_apart():
+    plain = experiment_runs("scores", seeds=2)
+    variant = experiment_runs("scores", seeds=2, overrides={"modeled.pf.own_road": "lane"})
+    assert [r.run_seed for r in variant] == [r.run_seed for r in plain]
+    assert all(dict(r.overrides)["modeled.pf.own_road"] == "lane" for r in variant)
+    assert all(dict(r.overrides)["collapse.seed"] == "1" for r in variant)
+    assert {r.key for r in variant}.isdisjoint({r.key for r in plain})
+
+
+def test_cli_experiment_set_reaches_the_runs(tmp_path):
+    res = _rcrs("experiment", "robustness", "--seeds", "1", "--cycles", "4", "--set", "modeled.pf.own_road=lane",
+                "--format", "json", "--out", str(tmp_path))
+    assert res.returncode == 0, res.stderr
+    assert json.loads(res.stdout)["overrides"] == {"modeled.pf.own_road": "lane"}
+    rows = [json.loads(line) for line in (tmp_path / "rows.jsonl").read_text().splitlines()]
+    assert {r["overrides"]["modeled.pf.own_road"] for r in rows} == {"lane"}
+    assert _rcrs("experiment", "scores", "--set", "nokey").returncode == 2
