@@ -812,7 +812,8 @@ class _MergedState(_State):
 
 #: QAFs whose children, once done, can be combined into one of them (``_combine``).
 _DECOMPOSABLE = {"q_min": np.minimum, "q_max": np.maximum, "q_sum": np.add,
-                 "q_seq_min": np.minimum, "q_seq_max": np.maximum, "q_seq_sum": np.add}
+                 "q_seq_min": np.minimum, "q_seq_max": np.maximum, "q_seq_sum": np.add,
+                 "q_last": None}  # q_last: the latest finisher stays, in its own place
 
 
 @dataclass(frozen=True)
@@ -1199,7 +1200,7 @@ def _combine(problem: Problem, st: _MergedState, mp: _MergePlan, cur: _Carried, 
         if not multi.any():
             continue
         states = [st.node_state(c, np.inf) if comp[i].any() else None for i, c in enumerate(kids)]
-        op = _DECOMPOSABLE[p.qaf[n]]
+        op = _DECOMPOSABLE[p.qaf[n]] or np.maximum
         seq = p.qaf[n] in qafs.SEQUENCE
         q = s0 = f0 = r = allr = None
         for i, x in enumerate(states):
@@ -1221,6 +1222,18 @@ def _combine(problem: Problem, st: _MergedState, mp: _MergePlan, cur: _Carried, 
             neutral[-1] |= multi & ~allr
         s0 = np.where(r & np.isfinite(s0), s0, 0.0)
         slot = np.argmax(comp, axis=0)
+        if p.qaf[n] == "q_last":
+            # the latest finisher among the done children (on ties the later child, as
+            # q_last decides) keeps its place and quality; later ties still go the same way
+            fin = np.array([np.where(comp[i] & (np.asarray(x[3]) > 0), np.asarray(x[2]) + np.zeros(S), -np.inf)
+                            if x is not None else np.full(S, -np.inf) for i, x in enumerate(states)])
+            top = fin.max(axis=0)
+            ran_any = np.isfinite(top)
+            last = len(kids) - 1 - np.argmax((fin == top[None])[::-1], axis=0)
+            slot = np.where(ran_any, last, slot)
+            qs = np.array([np.asarray(x[0]) + np.zeros(S) if x is not None else np.zeros(S) for x in states])
+            q = np.where(ran_any, qs[slot, np.arange(S)], 0.0)
+            f0 = np.where(ran_any, top, 0.0)
         for i, c in enumerate(kids):
             sel = multi & (slot == i)
             gone = multi & comp[i] & (slot != i)
