@@ -56,7 +56,8 @@ def reevaluate(structure, best, limit: int) -> tuple[dict, float]:
 
 
 def describe(bad) -> str:
-    return ", ".join(f"{k} {a:.4f} vs {m:.4f} (SE {se:.4f}, {100 * (a - m) / m if m else 0:+.2f}%)" for k, a, m, se in bad)
+    return ", ".join(f"{k} {a:.4f} vs {m:.4f} (SE {se:.4f}, {100 * (a - m) / m if m else 0:+.2f}%)"
+                     for k, a, m, se in bad)
 
 
 def main() -> None:

@@ -342,7 +342,8 @@ class _State:
         return got
 
 
-def _task_state(quality: Array, st: Array, fi: Array, rn: NDArray[np.bool_]) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
+def _task_state(quality: Array, st: Array, fi: Array,
+                rn: NDArray[np.bool_]) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
     """A task's (quality, start, finish, ran) from its QAF value and its children's
     start, finish and ran rows: it starts with its first child that ran, finishes
     with its last."""
