@@ -327,9 +327,9 @@ def format_scores(summary: Mapping[str, Any]) -> str:
         )
     for c in summary["configurations"]:
         if c["improvement"] is None:
-            lines.append(f"  * {c['name']}: improvement {c['improvement_note']}; modeled - default = "
-                         f"{c['difference'] if c['difference'] is not None else 'n/a'} (see the absolute scores "
-                         "and the paired differences)")
+            diff = f"{c['difference']:.3f}" if c["difference"] is not None else "n/a"
+            lines.append(f"  * {c['name']}: improvement {c['improvement_note']}; modeled - default = {diff} "
+                         "(see the absolute scores and the paired differences)")
     lines.append("")
     lines.append("Paired by seed (both teams face the same world): modeled minus default")
     for c in summary["configurations"]:
