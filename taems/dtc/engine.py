@@ -1166,9 +1166,11 @@ def _canon_methods(problem: Problem, mp: _MergePlan, cur: _Carried, rows: dict[i
     for k, i in rows.items():
         vals = [arr["quality"][i], arr["start"][i], arr["finish"][i], arr["ran"][i]]
         fixed = _canon(mp, problem.methods[k].node, vals)
-        if mp.readers[k]:  # read methods keep their times until every reader started
+        if mp.readers[k]:
+            # read methods keep quality, finish and ran until every reader started (no
+            # reader looks at a start: a QAF that does makes it a need_start node)
             free_now = _all_processed(mp, cur.ptr, mp.readers[k])
-            fixed = [np.where(free_now, x, y) for x, y in zip(fixed, vals)]
+            fixed = [x if j == 1 else np.where(free_now, x, y) for j, (x, y) in enumerate(zip(fixed, vals))]
         arr["quality"][i], arr["start"][i], arr["finish"][i], arr["ran"][i] = fixed
     # an agent that is done no longer has a free time that matters
     for a, n in enumerate(mp.length):
