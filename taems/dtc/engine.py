@@ -208,11 +208,7 @@ class _State:
         for name, arr in self.arrays.items():
             setattr(self, name, _Rows(arr, self.index))
         self.size = size
-        key = ("live", frozenset(plan_methods))
-        live = problem.memo.get(key)
-        if live is None:
-            live = problem.memo[key] = [bool(plan_methods.intersection(u)) for u in problem.under]
-        self.live = live
+        self.live = _live(problem, plan_methods)
         self._below: dict[int, list[int]] = {}
         self._after: dict[int, list[int]] = {}
         self._leaves: dict[int, tuple[list[int], NDArray] | None] = {}
@@ -340,6 +336,16 @@ class _State:
                 got = ([self.index[k] for k in ks], np.array(p.child_weights[node], dtype=np.float64)[:, None])
             self._leaves[node] = got
         return got
+
+
+def _live(problem: Problem, plan: set[int]) -> list[bool]:
+    """Per node: has it a method of the plan below it (else its quality is 0)?
+    Memoised per method set."""
+    key = ("live", frozenset(plan))
+    got = problem.memo.get(key)
+    if got is None:
+        got = problem.memo[key] = [bool(plan.intersection(u)) for u in problem.under]
+    return got
 
 
 def _task_state(quality: Array, st: Array, fi: Array,
@@ -574,7 +580,7 @@ class _PointState:
         self.finish: dict[int, float] = {}
         self.quality: dict[int, float] = {}
         self.cost: dict[int, float] = {}
-        self.live = [bool(plan.intersection(u)) for u in problem.under]
+        self.live = _live(problem, plan)
 
     def activation(self, node: int) -> float:
         p = self.p
