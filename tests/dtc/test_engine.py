@@ -85,6 +85,8 @@ def test_merged_enumeration_equals_full_enumeration():
             assert np.isclose(full.finish[i] @ w, got.finish[k]), seed
             assert np.isclose(full.method_quality[i] @ w, got.method_quality[k]), seed
             assert np.isclose(full.ran[i].astype(float) @ w, got.run_probability[k]), seed
+        again = engine.execute_merged(p, plan, limit=10**6)
+        assert all(np.array_equal(getattr(got, f), getattr(again, f)) for f in ("weight", "quality", "duration", "cost"))
         compared += 1
         merged_smaller += got.peak < full.weight.size
     assert compared >= 25
