@@ -1295,13 +1295,19 @@ def _absorb(problem: Problem, mp: _MergePlan, cur: _Carried, rows: dict[int, int
 
 def _merge(cur: _Carried) -> _Carried:
     """Merge scenarios whose state is equal: probabilities add, costs average."""
-    parts = [cur.ptr.astype(np.float64), cur.free, cur.makespan[None]]
-    parts += [a.astype(np.float64) for a in cur.arrays.values()]
+    times = [cur.free, cur.makespan[None]] + [cur.arrays[name] for name in ("start", "finish", "quality")]
+    flags = [cur.ptr.astype(np.float64), cur.arrays["ran"].astype(np.float64)]
     for n in sorted(cur.folded):
-        parts += [np.asarray(x, dtype=np.float64)[None] for x in cur.folded[n]]
-    parts += [cur.neutral[n].astype(np.float64) for n in sorted(cur.neutral)]
-    key = np.round(np.concatenate(parts, axis=0), 9) + 0.0
-    key = key[key.min(axis=1) != key.max(axis=1)]
+        f = cur.folded[n]
+        times += [np.asarray(x, dtype=np.float64)[None] for x in f[:3]]
+        flags += [np.asarray(x, dtype=np.float64)[None] for x in f[3:]]
+    flags += [cur.neutral[n].astype(np.float64) for n in sorted(cur.neutral)]
+    t = np.concatenate(times, axis=0)
+    t = t[t.min(axis=1) != t.max(axis=1)]
+    b = np.concatenate(flags, axis=0)
+    b = b[b.min(axis=1) != b.max(axis=1)]
+    # times and qualities equal up to 1e-9 count as equal (sums in another order)
+    key = np.concatenate([np.round(t, 9) + 0.0, b], axis=0)
     S = cur.weight.size
     if key.shape[0] == 0:
         group = np.zeros(S, dtype=np.int64)
