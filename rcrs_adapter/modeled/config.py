@@ -72,6 +72,9 @@ class ModeledConfig:
     #: carries on: "blockades between the agent and its target are cleared on the
     #: way" says a passable road is what a PF needs from them).
     own_road: str = "all"
+    #: ``modeled.pf.lane_margin_mm``: with ``own_road = lane``, a road counts as
+    #: passable only for a body this much wider (each side) than an agent's.
+    lane_margin_mm: float = 0.0
     #: ``modeled.pf.idle_order``: with ``idle = follow``, the places a PF with no
     #: candidate walks to, first that applies wins: ``refuge`` (the roads at the
     #: refuges' doors it has not stood on), ``civilian`` (the roads beside buildings
@@ -178,6 +181,7 @@ _KEY_OF_FIELD = {
     "low_level_clear": "pf.low_level_clear",
     "idle": "pf.idle",
     "own_road": "pf.own_road",
+    "lane_margin_mm": "pf.lane_margin_mm",
     "idle_order": "pf.idle_order",
     "follow_cycles": "pf.follow_cycles",
     "stuck_cycles": "stuck_cycles",

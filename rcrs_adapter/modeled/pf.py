@@ -126,14 +126,20 @@ class PoliceForce(ModeledAgent):
     def _passable(self, road: EntityId) -> bool:
         """Whether, by the movement rule applied to what the PF has seen, one piece
         of ``road``'s free space reaches every passable edge (an agent can cross it
-        any way it is entered)."""
+        any way it is entered), for a body ``modeled.pf.lane_margin_mm`` wider than
+        an agent's (traffic stalls beside debris)."""
+        import shapely
         from shapely.geometry import LineString
 
-        parts = self.free_space(road)
-        if parts is None:
+        views = [v for v in self.memory.blockades_on(road) if self.memory.blockade_polygon(v.id) is not None]
+        if not views:
             return True
+        radius = AGENT_RADIUS_MM + self.config.lane_margin_mm
+        grown = shapely.union_all([self.memory.blockade_polygon(v.id).buffer(radius, quad_segs=4) for v in views])
+        free = self.area_polygon(road).buffer(-radius, quad_segs=4).difference(grown)
+        parts = [p for p in shapely.get_parts(free) if p.area > 0]
         edges = [LineString([e.start, e.end]) for e in self.static_map.areas[road].edges if e.neighbour is not None]
-        reach = AGENT_RADIUS_MM + 50.0
+        reach = radius + 50.0
         return any(all(part.distance(edge) <= reach for edge in edges) for part in parts)
 
     def _trapped_civilian_areas(self) -> list[EntityId]:

@@ -153,6 +153,10 @@ def test_own_road_lane_keeps_only_blockades_that_close_the_road():
     pf = PoliceForce(100, _with(SMAP, **{"modeled.pf.own_road": "lane"}), 0)
     pf.act(obs(3, me(100, "police", 2, 25000, 4000), road_view(2, small, wall), small, wall))
     assert set(cands_by_id(pf)) == {700, 701}  # closed: every blockade on it counts again
+    # the same corner blockade leaves no way for a body 3 m wider each side: it counts
+    pf = PoliceForce(100, _with(SMAP, **{"modeled.pf.own_road": "lane", "modeled.pf.lane_margin_mm": "3000"}), 0)
+    pf.act(obs(3, me(100, "police", 2, 25000, 4000), road_view(2, small), small))
+    assert set(cands_by_id(pf)) == {700}
 
 
 def test_fb_choice_saveable_skips_a_civilian_it_expects_to_die_first():
