@@ -528,8 +528,9 @@ def _local_search(
 
 
 def may_earn(problem: Problem, methods: Sequence[int]) -> bool:
-    """Whether some order of ``methods`` could give the root quality: every child of an
-    AND-like task, and some child of the others, has a method that can earn."""
+    """Whether some order of ``methods`` could give the root quality: every child of a
+    ``q_min``, ``q_sum_all`` or ``q_seq_min`` task, and some child of the others, has
+    a method that can earn (a necessary condition only)."""
     keep = set(methods)
     memo: dict[int, bool] = {}
 
@@ -540,11 +541,15 @@ def may_earn(problem: Problem, methods: Sequence[int]) -> bool:
                 memo[n] = k in keep and problem.methods[k].max_quality > 0
             else:
                 kids = [visit(c) and w > 0 for c, w in zip(problem.children[n], problem.child_weights[n])]
-                and_like = qafs.combination_kind(problem.qaf[n]) == "and"
-                memo[n] = bool(kids) and (all(kids) if and_like else any(kids))
+                every = qafs.canonical(problem.qaf[n]) in _EVERY_CHILD
+                memo[n] = bool(kids) and (all(kids) if every else any(kids))
         return memo[n]
 
     return visit(problem.root_index)
+
+
+#: QAFs that earn nothing unless every child does.
+_EVERY_CHILD = frozenset({"q_min", "q_sum_all", "q_seq_min"})
 
 
 def _exact_cost(problem: Problem, methods: Sequence[int], enum_limit: int) -> float:
