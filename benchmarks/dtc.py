@@ -3,9 +3,10 @@
 Run: ``.venv/bin/python benchmarks/dtc.py [--quick] [--only NAME ...]``
 
 Sections: ``pf`` (PF template, 100/1,000/10,000 candidates), ``random30`` (30-method
-structures: time and goodness against unbounded alternatives), ``big`` (a 200-method
-structure), ``exact`` (DTC against the exhaustive reference, with and without
-windows), ``montecarlo`` (analytic against 20,000 simulated runs).
+structures: time and goodness against unbounded alternatives), ``big`` (200-method
+structures), ``exact`` (DTC against the exhaustive reference, with and without
+windows). Times are CPU (``time.process_time``) and wall; the Monte Carlo agreement is
+benchmarks/dtc_montecarlo.py.
 """
 
 from __future__ import annotations
@@ -22,20 +23,21 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from taems.dtc import schedule  # noqa: E402
-from taems.dtc.alternatives import generate  # noqa: E402
 from taems.dtc.problem import compile_problem  # noqa: E402
 from taems.errors import NoFeasibleSchedule  # noqa: E402
 from tests.dtc.gen import benchmark_structure, pf_template  # noqa: E402
 
 
-def median_ms(fn, repeats: int) -> tuple[float, float]:
-    times = []
+def median_ms(fn, repeats: int) -> tuple[float, float, float]:
+    """Median wall, worst wall and median CPU time of ``repeats`` calls, in ms."""
+    wall, cpu = [], []
     for _ in range(repeats):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         fn()
-        times.append((time.perf_counter() - t) * 1000)
-    times.sort()
-    return statistics.median(times), times[-1]
+        wall.append((time.perf_counter() - t) * 1000)
+        cpu.append((time.process_time() - c) * 1000)
+    wall.sort()
+    return statistics.median(wall), wall[-1], statistics.median(cpu)
 
 
 def bench_pf(quick: bool) -> None:
@@ -43,10 +45,11 @@ def bench_pf(quick: bool) -> None:
     for n, reps in ((100, 50), (1000, 30), (10000, 7 if quick else 15)):
         # a fresh structure per run (built untimed), so no cached means help
         structures = iter([pf_template(np.random.default_rng(n + i), n) for i in range(reps)])
-        med, worst = median_ms(lambda: schedule(next(structures)), reps)
-        print(f"- N={n}: built structure -> top-10 rated schedules: median {med:.2f} ms, worst {worst:.2f} ms ({reps} runs)")
+        med, worst, cpu = median_ms(lambda: schedule(next(structures)), reps)
+        print(f"- N={n}: built structure -> top-10 rated schedules: median {med:.2f} ms (CPU {cpu:.2f} ms),"
+              f" worst {worst:.2f} ms ({reps} runs)")
     rng = np.random.default_rng(7)
-    med, _ = median_ms(lambda: schedule(pf_template(rng, 100)), 50)
+    med, _, _ = median_ms(lambda: schedule(pf_template(rng, 100)), 50)
     print(f"- N=100 including building the structure: median {med:.2f} ms")
 
 
@@ -59,52 +62,82 @@ def rated_within(focused, unbounded) -> float | None:
     return None
 
 
+def count_alternatives(structure) -> int:
+    """Root alternatives with no focusing, counted from the QAF rules (none built):
+    AND-like multiply, OR-like any non-empty combination, q_exactly_one add."""
+    from taems.model import qaf as qafs
+
+    p = compile_problem(structure)
+
+    def visit(n: int) -> int:
+        if p.is_method[n]:
+            return 1
+        kids = [visit(c) for c in p.children[n]]
+        kind = qafs.combination_kind(p.qaf[n])
+        if not kids:
+            return 0
+        if kind == "one":
+            return sum(kids)
+        out = 1
+        for k in kids:
+            out *= k if kind == "and" else k + 1
+        return out if kind == "and" else out - 1
+
+    return visit(p.root_index)
+
+
 def bench_random30(quick: bool) -> None:
-    count = 20 if quick else 200
-    limit = 150 if quick else 400
+    count = 30 if quick else 200
+    limit = 2000
     print(f"## 30-method random structures ({count} seeded instances, benchmark_structure)")
-    times, ratios, skipped, infeasible, missing = [], [], 0, 0, 0
+    wall, cpu, ratios, sizes, infeasible, missing = [], [], [], [], 0, 0
     for seed in range(count):
         s = benchmark_structure(np.random.default_rng(30_000 + seed), 30)
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         try:
             focused = schedule(s)
         except NoFeasibleSchedule:
+            focused = None
             infeasible += 1
-            times.append((time.perf_counter() - t) * 1000)
-            continue
-        times.append((time.perf_counter() - t) * 1000)
-        n_alt = len(generate(compile_problem(s), node_cap=None, root_cap=None))
-        if n_alt > limit:
-            skipped += 1
+        wall.append((time.perf_counter() - t) * 1000)
+        cpu.append((time.process_time() - c) * 1000)
+        n_alt = count_alternatives(s)
+        sizes.append(n_alt)
+        if focused is None or n_alt > limit:
             continue
         unbounded = schedule(s, alternatives=None, node_cap=None)
         r = rated_within(focused[0], unbounded)
         if r is None:
             missing += 1
             continue
-        ratios.append(r)
-    times.sort()
-    within = sum(r >= 0.99 - 1e-12 for r in ratios)
-    print(f"- time, default focusing: median {statistics.median(times):.1f} ms, p95 {times[int(0.95 * len(times))]:.1f} ms")
+        ratios.append((r, seed))
+    wall.sort()
+    cpu.sort()
+    within = sum(r >= 0.99 - 1e-12 for r, _ in ratios)
+    print(f"- time, default focusing: median {statistics.median(cpu):.1f} ms CPU ({statistics.median(wall):.1f} ms"
+          f" wall), p95 {cpu[int(0.95 * len(cpu))]:.1f} ms CPU, worst {cpu[-1]:.1f} ms CPU")
+    sizes.sort()
+    print(f"- unbounded root alternatives: median {sizes[len(sizes) // 2]}, {sum(x > limit for x in sizes)}"
+          f" of {count} above {limit} (skipped: the unbounded reference orders every one)")
     print(f"- goodness within 1% of unbounded DTC: {within}/{len(ratios)} compared"
-          f" (skipped {skipped} with > {limit} root alternatives, {missing} whose plan the unbounded set"
-          f" lacks, {infeasible} with no schedule found)")
+          f" ({missing} whose plan the unbounded set lacks, {infeasible} with no schedule found)")
     if ratios:
-        print(f"- worst ratio {min(ratios):.4f}")
+        worst = sorted(ratios)[:3]
+        print("- worst ratios: " + ", ".join(f"{r:.4f} (seed {sd})" for r, sd in worst))
 
 
 def bench_big(quick: bool) -> None:
-    print("## 200-method structure")
-    for seed in range(1 if quick else 3):
+    print("## 200-method structures (benchmark_structure(rng(200_000 + seed), 200, n_agents=5))")
+    for seed in range(2 if quick else 5):
         s = benchmark_structure(np.random.default_rng(200_000 + seed), 200, n_agents=5)
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         try:
             out = schedule(s)
             note = f"{len(out)} schedules, top E[Q] {out[0].expected_quality:.2f}"
         except NoFeasibleSchedule as err:
             note = f"no schedule: {err}"
-        print(f"- seed {seed}: {(time.perf_counter() - t) * 1000:.0f} ms ({note})")
+        print(f"- seed {seed}: {(time.process_time() - c) * 1000:.0f} ms CPU,"
+              f" {(time.perf_counter() - t) * 1000:.0f} ms wall ({note})")
 
 
 def bench_exact(quick: bool) -> None:
@@ -125,38 +158,7 @@ def bench_exact(quick: bool) -> None:
     print(f"- equal: {equal}/{total}; worst goodness loss {100 * worst:.2f}% ({time.perf_counter() - t:.0f} s)")
 
 
-def bench_montecarlo(quick: bool) -> None:
-    import taems
-    from tests.conftest import CORPUS, EXAMPLES
-    from tests.dtc.test_montecarlo import disagreements, generated
-
-    n = 20 if quick else 60
-    rows = []
-    for seed, s, best in generated(n):
-        rows.append((f"generated {seed}", s, best, seed))
-    for path in sorted(EXAMPLES.glob("*.taems")) + [CORPUS / "GottBott__AISim/trunk/runFiles/cookbook.ctaems"]:
-        s = taems.load(path)
-        rows.append((path.name, s, schedule(s)[0], 2026))
-    print(f"## Monte Carlo agreement (20,000 runs, max(4 SE, 0.5%)), {len(rows)} structures")
-    exact_ok = exact_n = prop_ok = prop_n = 0
-    for name, s, best, seed in rows:
-        bad = disagreements(s, best, seed)
-        is_exact = bool(dict(best.details)["exact"])
-        if is_exact:
-            exact_n += 1
-            exact_ok += not bad
-        else:
-            prop_n += 1
-            prop_ok += not bad
-        if bad:
-            desc = ", ".join(f"{k} {a:.4f} vs {m:.4f} (SE {se:.4f})" for k, a, m, se in bad)
-            print(f"  - {name} ({'exact' if is_exact else 'propagated'}): {desc}")
-    print(f"- exact (enumerated) evaluations agreeing: {exact_ok}/{exact_n}")
-    print(f"- propagated evaluations agreeing: {prop_ok}/{prop_n}")
-
-
-SECTIONS = {"pf": bench_pf, "random30": bench_random30, "big": bench_big, "exact": bench_exact,
-            "montecarlo": bench_montecarlo}
+SECTIONS = {"pf": bench_pf, "random30": bench_random30, "big": bench_big, "exact": bench_exact}
 
 
 def main() -> None:

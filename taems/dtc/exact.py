@@ -123,8 +123,8 @@ def exact(
     >>> s = TaskStructure(forms=(Task("T", qaf="q_max", subtasks=("a", "b")),
     ...     Method("a", agent="A", outcomes=(Outcome.certain(quality=4, duration=2),)),
     ...     Method("b", agent="A", outcomes=(Outcome.certain(quality=6, duration=3),))))
-    >>> [x.methods for x in exact(s)]
-    [('b',), ('b', 'a'), ('a',)]
+    >>> [x.methods for x in exact(s)]  # {a, b} is {b}'s plan: a adds nothing under q_max
+    [('b',), ('a',)]
     """
     options = resolve_criteria(criteria, structure)
     problem = compile_problem(structure, agent=agent, root=root)

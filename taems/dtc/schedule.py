@@ -8,22 +8,19 @@ hinderers where possible, earliest start times respected (earliest deadline firs
 among methods that could start), criteria breaking ties. Methods that cannot earn
 quality (an enabler outside the set, a deadline no outcome can meet) are dropped.
 
-The kept plan then passes :func:`taems.testing.schedule_problems` on its expected
-times (rules ``window``, ``enables``, ``disables``): a method whose expected start
-plus shortest duration is past its deadline, that is expected to start after its
-disabler is active, or before its enabler is active plus the delay's mean, is
-dropped (and the plan re-evaluated) unless another evaluated order breaks no rule
-and does better. One exception: a method the window rule flags that still earns
-(expected quality above 0) is kept. It makes its deadline in some outcomes: it
-starts earlier than its expected start in them, or a facilitation shortens it
-(``duration_power``, which the rule's shortest duration ignores). Nor is a plan
-that earns repaired into one that earns nothing: it is kept as it is. The engine itself is exact per outcome (a target waits for its
-enabler's finish plus the drawn delay; a disabled method is skipped), so a method
-dropped this way may have earned in some outcomes: the checks judge expectations.
-Where order can matter and the alternative has at most ``exhaustive_orders`` orders,
-all of them are evaluated; otherwise a few priority rules and a local search over
-moves of one method are tried, each evaluated exactly. The best by (higher E[Q],
-lower E[D], lower E[C]) is kept.
+Where order can matter, orders are searched on a cheap estimate (:class:`_Screen`:
+the plan on one scenario of expected values, ties broken on 16 lattice scenarios)
+and only the best few are evaluated exactly; every order is evaluated exactly when
+that fits the alternative's budget (:data:`EXACT_BUDGET`, in estimate units, see
+:func:`_exact_cost`). The best by (higher E[Q], lower E[D], lower E[C]) is kept.
+
+The kept plan then meets :func:`taems.testing.schedule_problems` on its expected
+times (rules ``window``, ``enables``, ``disables``): a flagged method is dropped (and
+the plan re-evaluated) when that costs no expected quality, unless another evaluated
+order breaks no rule and does better (:func:`settle`, which the exact reference
+shares). The engine is exact per outcome while the checks judge expectations: a
+flagged method whose removal would lower E[Q] earns in the outcomes where it keeps
+the rules, and is kept.
 
 :func:`evaluate` runs a plan through :func:`taems.dtc.engine.execute` on the whole
 joint outcome distribution when it has at most ``enum_limit`` scenarios (exact
@@ -63,6 +60,8 @@ FINALISTS = 3
 LATTICE_POINTS = 16
 #: Plans tied on the point estimate that the tie-break looks at.
 TIE_BREAKS = 12
+#: Plans of at most this many methods are pruned of methods they do better without.
+PRUNE_SIZE = 12
 #: Priority-rule plans (best estimated first) the local search starts from.
 SEARCH_STARTS = 2
 
@@ -641,7 +640,7 @@ def order(
             evals.append(ev)
             return ev.key
 
-        got, _ = _local_search(problem, prep, best.plan, exact_key, budget=n_exact - len(plans))
+        _local_search(problem, prep, best.plan, exact_key, budget=n_exact - len(plans))
         best = min(evals, key=lambda e: e.key)
     return settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
 
@@ -652,8 +651,9 @@ def settle(
     """The last steps of ordering, shared with the exact reference: ``best`` (the best
     of ``evals``, the evaluated orders of ``prep``'s methods) evaluated exactly where
     possible, methods that never run dropped, then the checks' repair
-    (:func:`_repair`) unless another evaluated order breaks no rule and does better.
-    Returns the plan's evaluation and the methods dropped."""
+    (:func:`_repair`) unless another evaluated order breaks no rule and does better,
+    then methods the plan does better without (:func:`_prune`). Returns the plan's
+    evaluation and the methods dropped."""
     dropped = list(prep.dropped)
     best = refine(problem, best, cache=cache)
     # a method that can never run (or earn) and is no source is dropped as well
@@ -673,9 +673,40 @@ def settle(
                 break
             ev = refine(problem, ev, cache=cache)
             if ev.key < repaired.key and not _broken(problem, ev):
-                return ev, tuple(sorted(prep.dropped))
+                ev, cut = _prune(problem, ev, enum_limit=enum_limit, cache=cache)
+                return ev, tuple(sorted(list(prep.dropped) + cut))
     dropped.extend(gone)
+    repaired, cut = _prune(problem, repaired, enum_limit=enum_limit, cache=cache)
+    dropped.extend(cut)
     return repaired, tuple(sorted(dropped))
+
+
+def _prune(problem: Problem, ev: Evaluation, *, enum_limit: int, cache: dict) -> tuple[Evaluation, list[int]]:
+    """Drop the methods the plan is better without (one at a time: the same expected
+    quality sooner or cheaper, as a redundant ``q_max`` child or one that earns too
+    late for its task): a removal the estimate says keeps E[Q] is evaluated exactly
+    and kept when the plan's key improves, within the alternative's exact budget
+    (:data:`EXACT_BUDGET`). Plans of more than ``PRUNE_SIZE`` methods are left as they
+    are."""
+    removed: list[int] = []
+    budget = int(EXACT_BUDGET / _exact_cost(problem, plan_methods(ev.plan), enum_limit))
+    while budget > 0 and ev.expected_quality > 0 and 1 < len(plan_methods(ev.plan)) <= PRUNE_SIZE:
+        ms = plan_methods(ev.plan)
+        screen = _Screen(problem, ms)
+        base = screen.key(ev.plan)[0]
+        for k in ms:
+            plan = tuple(tuple(j for j in seq if j != k) for seq in ev.plan)
+            if budget <= 0 or screen.key(plan)[0] > base + 1e-9:
+                continue  # out of budget, or the estimate loses quality without it
+            budget -= 1
+            cand = refine(problem, evaluate(problem, plan, enum_limit=enum_limit, cache=cache), cache=cache)
+            if cand.key < ev.key:
+                ev = cand
+                removed.append(k)
+                break
+        else:
+            break
+    return ev, removed
 
 
 #: Evaluated orders tried, best first, for one that breaks no rule before dropping methods.
