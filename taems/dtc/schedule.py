@@ -24,8 +24,11 @@ the rules, and is kept.
 
 :func:`evaluate` runs a plan through :func:`taems.dtc.engine.execute` on the whole
 joint outcome distribution when it has at most ``enum_limit`` scenarios (exact
-expectations and distributions); above that it propagates distributions under
-independence (:mod:`taems.dtc.propagate`; ``Evaluation.exact`` is then False).
+expectations and distributions); above that :func:`taems.dtc.propagate.propagate`
+tries the engine's merged evaluation (exact, while at most ``merge_limit`` merged
+scenarios are carried) and else propagates distributions under independence
+(``Evaluation.exact`` is then False). :func:`refine` re-evaluates a kept plan with
+the larger final limits.
 """
 
 from __future__ import annotations
@@ -49,6 +52,11 @@ __all__ = ["Evaluation", "evaluate", "order", "refine", "all_orders", "ENUM_LIMI
 ENUM_LIMIT = 4096
 #: Largest joint outcome space enumerated for the final evaluation of a kept plan.
 FINAL_ENUM_LIMIT = 32768
+
+#: Failed merged evaluations at the final limit allowed per problem; after that kept
+#: plans are re-evaluated with the search's limit (each failure costs about 0.2 s:
+#: a structure whose plans all need more, like the corpus cookbook, stops trying).
+FINAL_MERGE_FAILURES = 4
 
 #: Orders of one alternative screened one by one on the estimate (more: local search).
 SCREEN_ORDERS = 60
@@ -108,11 +116,14 @@ def evaluate(
     enum_limit: int = ENUM_LIMIT,
     max_points: int = DEFAULT_MAX_POINTS,
     cache: dict | None = None,
+    merge_limit: int | None = None,
 ) -> Evaluation:
     """Evaluate ``plan`` (``plan[a]``: agent ``a``'s method indexes in order).
 
     Expectations are exact when the joint outcome space has at most ``enum_limit``
-    scenarios; distributions are compressed to ``max_points`` points (means kept).
+    scenarios, or when the engine's merged evaluation carries at most ``merge_limit``
+    scenarios (None: :data:`taems.dtc.engine.MERGE_LIMIT`); distributions are
+    compressed to ``max_points`` points (means kept).
     """
     if cache is not None and plan in cache:
         return cache[plan]
@@ -122,7 +133,7 @@ def evaluate(
     elif engine.joint_size(problem, ms, with_cost=False) <= enum_limit:
         scen = engine.enumerate_scenarios(problem, ms, with_cost=False)
     else:
-        ev = _propagated(problem, plan, max_points)
+        ev = _propagated(problem, plan, max_points, merge_limit)
         if cache is not None:
             cache[plan] = ev
         return ev
@@ -168,8 +179,8 @@ def evaluate(
     return ev
 
 
-def _propagated(problem: Problem, plan: Plan, max_points: int) -> Evaluation:
-    r = propagate(problem, plan, max_points=max_points)
+def _propagated(problem: Problem, plan: Plan, max_points: int, merge_limit: int | None = None) -> Evaluation:
+    r = propagate(problem, plan, max_points=max_points, merge_limit=merge_limit)
     q, d, c = r["quality"], r["duration"], r["cost"]
     eq, ed, ec = q.expected(), d.expected(), c.expected()
     M = len(problem.methods)
@@ -186,7 +197,7 @@ def _propagated(problem: Problem, plan: Plan, max_points: int) -> Evaluation:
         float(d.probs[d.values <= ed + tol].sum()),
         float(c.probs[c.values <= ec + tol].sum()),
     )
-    return Evaluation(plan, q, d, c, eq, ed, ec, start, finish, mq, runp, certainty, False, 0)
+    return Evaluation(plan, q, d, c, eq, ed, ec, start, finish, mq, runp, certainty, bool(r["exact"]), 0)
 
 
 # -- ordering ------------------------------------------------------------------------------
@@ -782,13 +793,20 @@ class _Rows:
 
 def refine(problem: Problem, ev: Evaluation, *, cache: dict | None = None) -> Evaluation:
     """Re-evaluate a chosen plan exactly when its outcome space allows
-    (:data:`FINAL_ENUM_LIMIT`), else keep the propagated evaluation."""
+    (:data:`FINAL_ENUM_LIMIT` enumerated scenarios, or the engine's merged evaluation
+    within :data:`taems.dtc.engine.FINAL_MERGE_LIMIT` carried ones), else keep the
+    propagated evaluation. After :data:`FINAL_MERGE_FAILURES` failed merged attempts
+    on ``problem`` the final limit is no longer tried."""
     if ev.exact:
         return ev
     key = ("final", ev.plan)
     if cache is not None and key in cache:
         return cache[key]
-    out = evaluate(problem, ev.plan, enum_limit=FINAL_ENUM_LIMIT)
+    failures = problem.memo.setdefault("final-merge-failures", [0])
+    merge = failures[0] < FINAL_MERGE_FAILURES and engine.joint_size(problem, plan_methods(ev.plan), with_cost=False) > FINAL_ENUM_LIMIT
+    out = evaluate(problem, ev.plan, enum_limit=FINAL_ENUM_LIMIT, merge_limit=engine.FINAL_MERGE_LIMIT if merge else None)
+    if merge and not out.exact:
+        failures[0] += 1
     if cache is not None:
         cache[key] = out
     return out
