@@ -427,14 +427,20 @@ def _lattice_scenarios(problem: Problem, methods: Sequence[int], n: int = LATTIC
         u = [((j * g[a] + 0.5 + (i * 0.618034 * n)) % n) / n for a in range(4)]
         cum = np.cumsum(m.densities)
         o = np.minimum(np.searchsorted(cum, u[0] * cum[-1], side="right"), len(cum) - 1)
-        q[k], d[k], c[k] = (np.array([_quantile(dists[oi], ua) for oi, ua in zip(o, u[a])])
-                            for a, dists in ((1, m.quality), (2, m.duration), (3, m.cost)))
+        q[k], d[k], c[k] = (_quantiles(dists, o, u[a]) for a, dists in ((1, m.quality), (2, m.duration), (3, m.cost)))
     return engine.Scenarios(np.full(n, 1.0 / n), q, d, c, base.random)
 
 
-def _quantile(dist: Distribution, u: float) -> float:
-    cum = np.cumsum(dist.probs)
-    return float(dist.values[min(int(np.searchsorted(cum, u * cum[-1], side="right")), dist.values.size - 1)])
+def _quantiles(dists: Sequence[Distribution], outcome: NDArray[np.intp], u: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Per scenario ``j``, the level-``u[j]`` quantile of ``dists[outcome[j]]``."""
+    out = np.empty(u.size)
+    for oi in np.unique(outcome):
+        dist = dists[oi]
+        sel = outcome == oi
+        cum = np.cumsum(dist.probs)
+        idx = np.minimum(np.searchsorted(cum, u[sel] * cum[-1], side="right"), dist.values.size - 1)
+        out[sel] = dist.values[idx]
+    return out
 
 
 class _Screen:
