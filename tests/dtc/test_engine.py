@@ -16,17 +16,25 @@ from taems.model.distribution import Distribution
 from tests.dtc.gen import random_structure
 
 
-@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.integers(0, 2**31 - 1), st.integers(2, 10), st.integers(1, 3), st.booleans())
-def test_point_engine_equals_vectorised_engine(seed, n, agents, windows):
-    s = random_structure(np.random.default_rng(seed), n, n_agents=agents, windows=windows)
+def _top_plan(s):
+    """(problem, plan as method indices per agent, its methods sorted) of the
+    scheduler's top schedule of ``s``, or None when nothing earns."""
     try:
         best = schedule(s)[0]
     except NoFeasibleSchedule:
-        return
+        return None
     p = compile_problem(s)
     plan = tuple(tuple(p.method_index[m] for m in seq) for seq in best.sequences)
-    ms = sorted(k for seq in plan for k in seq)
+    return p, plan, sorted(k for seq in plan for k in seq)
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 2**31 - 1), st.integers(2, 10), st.integers(1, 3), st.booleans())
+def test_point_engine_equals_vectorised_engine(seed, n, agents, windows):
+    top = _top_plan(random_structure(np.random.default_rng(seed), n, n_agents=agents, windows=windows))
+    if top is None:
+        return
+    p, plan, ms = top
     many = engine.sample_scenarios(p, ms, rng=np.random.default_rng(seed), runs=40)
     vec = engine.execute_vectorised(p, plan, many)
     for i in range(many.size):
@@ -53,13 +61,10 @@ def _plans(count: int, max_joint: int):
         rng = np.random.default_rng(seed)
         s = random_structure(rng, int(rng.integers(3, 10)), n_agents=int(rng.integers(1, 4)),
                              windows=seed % 2 == 0, points=2 + (seed % 3 == 0))
-        try:
-            best = schedule(s)[0]
-        except NoFeasibleSchedule:
+        top = _top_plan(s)
+        if top is None:
             continue
-        p = compile_problem(s)
-        plan = tuple(tuple(p.method_index[m] for m in seq) for seq in best.sequences)
-        ms = sorted(k for seq in plan for k in seq)
+        p, plan, ms = top
         if engine.joint_size(p, ms, with_cost=False) <= max_joint:
             out.append((seed, p, plan, ms))
     return tuple(out)
