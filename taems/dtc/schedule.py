@@ -9,7 +9,7 @@ among methods that could start), criteria breaking ties. Methods that cannot ear
 quality (an enabler outside the set, a deadline no outcome can meet) are dropped.
 
 Where order can matter, orders are searched on a cheap estimate (:class:`_Screen`:
-the plan on one scenario of expected values, ties broken on 16 lattice scenarios)
+the plan on one scenario of expected values, ties broken on 128 lattice scenarios)
 and only the best few are evaluated exactly; every order is evaluated exactly when
 that fits the alternative's budget (:data:`EXACT_BUDGET`, in estimate units, see
 :func:`_exact_cost`). The best by (higher E[Q], lower E[D], lower E[C]) is kept.
@@ -65,7 +65,7 @@ EXACT_BUDGET = 100.0
 #: Estimated-best plans evaluated exactly at least.
 FINALISTS = 3
 #: Scenarios of the tie-breaking estimate (a power of 2).
-LATTICE_POINTS = 16
+LATTICE_POINTS = 128
 #: Plans tied on the point estimate that the tie-break looks at.
 TIE_BREAKS = 12
 #: Plans of at most this many methods are pruned of methods they do better without.
