@@ -61,21 +61,27 @@ def merged_evaluation(structure, sched, limit: int):
 
 
 def check(count: int, limit: int = engine.FINAL_MERGE_LIMIT):
-    """Enumerated schedules and merged re-evaluations (exact) that disagree with the
-    simulation, and the propagated ones left that the merged evaluation cannot reach."""
+    """Enumerated schedules and merged evaluations (exact: the scheduler's own, or a
+    re-evaluation of an approximated plan) that disagree with the simulation, and the
+    approximated ones left that the merged evaluation cannot reach."""
     exact_bad, n_exact, merged_bad, n_merged, approx = [], 0, [], 0, []
     for seed, s, best in generated(count):
-        if dict(best.details)["exact"]:
+        details = dict(best.details)
+        if details["exact"] and details["scenarios"] > 0:  # the outcome space enumerated
             n_exact += 1
             exact_bad += [(seed, b) for b in disagreements(s, best, seed)]
             continue
-        m = merged_evaluation(s, best, limit)
-        if m is None:
-            approx.append(seed)
-            continue
+        if details["exact"]:  # the scheduler's own final evaluation was the merged one
+            analytic = (best.expected_quality, best.expected_duration, best.expected_cost)
+        else:
+            m = merged_evaluation(s, best, limit)
+            if m is None:
+                approx.append(seed)
+                continue
+            analytic = (m.mean(m.quality), m.mean(m.duration), m.mean(m.cost))
         n_merged += 1
         r = simulate(best, s, rng=np.random.default_rng(seed), runs=RUNS)
-        merged_bad += [(seed, b) for b in off_band((m.mean(m.quality), m.mean(m.duration), m.mean(m.cost)), r)]
+        merged_bad += [(seed, b) for b in off_band(analytic, r)]
     return n_exact, exact_bad, n_merged, merged_bad, approx
 
 
@@ -91,8 +97,9 @@ def test_montecarlo_agrees_sample():
 @pytest.mark.slow
 def test_montecarlo_agrees_full():
     n_exact, exact_bad, n_merged, merged_bad, approx = check(60)
-    assert n_exact >= 50 and exact_bad == []
-    assert merged_bad == []
+    # every one but generated 15 (docs/perf/dtc-montecarlo.md) is evaluated exactly
+    assert n_exact + n_merged >= 59 and exact_bad == []
+    assert n_merged >= 5 and merged_bad == []
     # the rest (docs/perf/dtc-montecarlo.md) are evaluated under independence; they
     # must at least stay within 15% of the simulation
     for seed, s, best in generated(60):
