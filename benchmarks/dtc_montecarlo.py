@@ -8,9 +8,10 @@ cookbook and at least 50 generated ones, ``tests/dtc/test_montecarlo.py``'s
 runs within max(4 standard errors, 0.5%).
 
 Two analytic figures per structure: the one :func:`taems.dtc.schedule` reports
-(enumerated up to 32,768 joint scenarios, else :func:`taems.dtc.propagate.propagate`
-with its default merge limit), and the engine's own re-evaluation of the same plan
-for the propagated ones with the final-evaluation merge limit
+("exact": the joint outcome space enumerated up to 32,768 scenarios, or the merged
+evaluation within :data:`taems.dtc.engine.FINAL_MERGE_LIMIT`; else "approximated":
+independence-based :func:`taems.dtc.propagate.propagate`), and the engine's own re-evaluation of the same plan
+for the approximated ones with the final-evaluation merge limit
 (:data:`taems.dtc.engine.FINAL_MERGE_LIMIT`): exact when the merged enumeration fits,
 independence-based propagation when it does not. Every disagreement is printed.
 """
@@ -71,7 +72,7 @@ def main() -> None:
     rows = structures(n)
     print(f"## Monte Carlo agreement ({RUNS:,} runs, max(4 SE, 0.5%)), {len(rows)} structures "
           f"(scheduling: {time.process_time() - t0:.1f} s CPU)")
-    counts = {"enumerated": [0, 0], "propagated": [0, 0], "re-evaluated exact": [0, 0], "re-evaluated approx": [0, 0]}
+    counts = {"exact": [0, 0], "approximated": [0, 0], "re-evaluated exact": [0, 0], "re-evaluated approx": [0, 0]}
     t_sim = t_re = 0.0
     for name, s, best, seed in rows:
         t = time.process_time()
@@ -79,12 +80,12 @@ def main() -> None:
         t_sim += time.process_time() - t
         reported = (best.expected_quality, best.expected_duration, best.expected_cost)
         bad = off_band(reported, r)
-        kind = "enumerated" if dict(best.details)["exact"] else "propagated"
+        kind = "exact" if dict(best.details)["exact"] else "approximated"
         counts[kind][0] += not bad
         counts[kind][1] += 1
         if bad:
             print(f"  - {name} (schedule, {kind}): {describe(bad)}")
-        if kind == "propagated":
+        if kind == "approximated":
             ev, cpu = reevaluate(s, best, args.limit)
             t_re += cpu
             bad2 = off_band((ev["quality"].expected(), ev["duration"].expected(), ev["cost"].expected()), r)
