@@ -6,13 +6,13 @@ import json
 import subprocess
 import sys
 
-import numpy as np
 import pytest
 
 import taems
 from taems.cli import main
-from taems.dtc import schedule, simulate
+from taems.dtc import schedule
 from tests.conftest import CORPUS, EXAMPLES
+from tests.dtc.test_montecarlo import disagreements
 
 EXAMPLE_FILES = sorted(EXAMPLES.glob("*.taems"))
 COOKBOOK = CORPUS / "GottBott__AISim" / "trunk" / "runFiles" / "cookbook.ctaems"
@@ -73,14 +73,7 @@ def test_unknown_agent_is_bad_input():
 @pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: p.name)
 def test_examples_agree_with_montecarlo(path):
     s = taems.load(path)
-    best = schedule(s)[0]
-    r = simulate(best, s, rng=np.random.default_rng(2026), runs=20_000)
-    for analytic, mc, se in (
-        (best.expected_quality, r.expected_quality, r.se_quality),
-        (best.expected_duration, r.expected_duration, r.se_duration),
-        (best.expected_cost, r.expected_cost, r.se_cost),
-    ):
-        assert abs(analytic - mc) <= max(4 * se, 0.005 * abs(mc)) + 1e-12
+    assert disagreements(s, schedule(s)[0], seed=2026) == []
 
 
 def test_cookbook_schedules(corpus_dir):
@@ -99,11 +92,4 @@ def test_cookbook_schedules(corpus_dir):
 @pytest.mark.slow
 def test_cookbook_montecarlo(corpus_dir):
     s = taems.load(COOKBOOK)
-    best = schedule(s)[0]
-    r = simulate(best, s, rng=np.random.default_rng(2026), runs=20_000)
-    for analytic, mc, se in (
-        (best.expected_quality, r.expected_quality, r.se_quality),
-        (best.expected_duration, r.expected_duration, r.se_duration),
-        (best.expected_cost, r.expected_cost, r.se_cost),
-    ):
-        assert abs(analytic - mc) <= max(4 * se, 0.005 * abs(mc)) + 1e-12
+    assert disagreements(s, schedule(s)[0], seed=2026) == []

@@ -9,7 +9,7 @@ from rcrs_adapter.sim.api import Clear, Rest
 from rcrs_adapter.sim.env import RescueEnv
 from rcrs_adapter.sim.generator import generate_city, random_placements, write_scenario
 from rcrs_adapter.sim.log import blockade_row, human_row
-from tests.conftest import RCRS_MAPS
+from tests.conftest import RCRS_MAPS, ROOT
 from tests.sim.engine_worlds import wanderer_factory
 
 
@@ -115,7 +115,7 @@ def test_the_header_says_where_the_scenario_is_relative_to_the_log(tmp_path, mon
     assert source["sha256"]["scenario"] == hashlib.sha256((scenario / "map" / "scenario.xml").read_bytes()).hexdigest()
     assert source["overrides"] == {"collapse.seed": "5"}
     # nothing machine-specific: no absolute path, and two runs write the same header
-    assert str(tmp_path) not in _header("one.jsonl") and "/work/" not in _header("one.jsonl")
+    assert str(tmp_path) not in _header("one.jsonl") and str(ROOT.parent) not in _header("one.jsonl")
     assert _header("one.jsonl") == _header("two.jsonl")
     # a log written elsewhere records the path from there
     (tmp_path / "deeper" / "still").mkdir(parents=True)
