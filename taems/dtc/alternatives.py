@@ -99,16 +99,13 @@ def method_estimates(problem: Problem, k: int) -> tuple[float, float, float]:
 def enabled_closure(problem: Problem, methods: set[int]) -> set[int]:
     """The methods of ``methods`` whose enablers can all get quality from inside the set."""
     keep = set(methods)
-    under = problem.under
     changed = True
     while changed:
         changed = False
         for k in sorted(keep):
-            for g in problem.methods[k].gates:
-                if g.kind == "enables" and (g.source < 0 or not (set(under[g.source]) & keep) - {k}):
-                    keep.discard(k)
-                    changed = True
-                    break
+            if problem.enabler_missing(k, keep):
+                keep.discard(k)
+                changed = True
     return keep
 
 

@@ -153,6 +153,15 @@ class Problem:
 
         return tuple(visit(n) for n in range(len(self.labels)))
 
+    def enabler_missing(self, k: int, keep: set[int]) -> bool:
+        """True when an ``enables`` into method ``k`` comes from a node no method of
+        ``keep`` other than ``k`` lies under (or from outside the compiled tree), so
+        ``k`` cannot be enabled by that set."""
+        return any(
+            g.kind == "enables" and (g.source < 0 or not (set(self.under[g.source]) & keep) - {k})
+            for g in self.methods[k].gates
+        )
+
     @cached_property
     def has_nles(self) -> bool:
         return any(m.gates or m.effects for m in self.methods)

@@ -222,10 +222,7 @@ def prepare(problem: Problem, methods: Sequence[int]) -> _Prepared:
         changed = False
         for k in sorted(keep):
             m = problem.methods[k]
-            bad = False
-            for g in m.gates:
-                if g.kind == "enables" and (g.source < 0 or not (set(under[g.source]) & keep) - {k}):
-                    bad = True
+            bad = problem.enabler_missing(k, keep)
             if not m.effects and m.est + m.min_duration > m.deadline + 1e-9:
                 bad = True
             if m.max_quality <= 0 and not any(k in problem.methods[j].after for j in keep):
