@@ -56,12 +56,9 @@ def parse_alternatives(text: str) -> int | None:
     if text.strip().lower() == "all":
         return None
     try:
-        k = int(text)
-    except ValueError:
+        return _positive(text)
+    except argparse.ArgumentTypeError:
         raise argparse.ArgumentTypeError(f"--alternatives takes a positive integer or 'all', not {text!r}") from None
-    if k < 1:
-        raise argparse.ArgumentTypeError(f"--alternatives takes a positive integer or 'all', not {text!r}")
-    return k
 
 
 def _positive(text: str) -> int:
