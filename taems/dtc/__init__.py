@@ -25,6 +25,7 @@ from __future__ import annotations
 from taems.dtc.criteria import rate, resolve_criteria
 from taems.dtc.exact import exact
 from taems.dtc.pipeline import schedule
+from taems.dtc.reference import optimum  # noqa: F401  (the MIP reference; its solver is the 'reference' extra)
 from taems.dtc.simulate import SimulationResult, simulate
 from taems.dtc.types import CriteriaOptions, Normalization, Schedule
 

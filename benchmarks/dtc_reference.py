@@ -1,0 +1,145 @@
+"""The scheduler's default focusing against the MIP reference (docs/perf/dtc-reference.md).
+
+Run: ``.venv/bin/python benchmarks/dtc_reference.py [--count N] [--only det family]
+[--time-limit S] [--no-unbounded]``
+
+For each 30-method structure the scheduler's default run (``schedule(s)``) gives the
+rated set S and its top; :func:`taems.dtc.optimum` then finds the best schedule under
+the goodness with S's normalisers held fixed, and ``ratio = goodness(top) /
+goodness_S(reference)`` (1.0: the focusing lost nothing).
+
+Sections:
+
+- ``det``: the deterministic variant of the benchmark family (``random_structure`` with
+  the family's settings and ``points=1``, seeds 30,000 + i): the reference is the exact
+  optimum (proven, or a bound where the solver stopped);
+- ``family``: the benchmark family itself (``benchmark_structure``, two-point outcomes):
+  the model on expected values proposes a plan, the engine evaluates it exactly on the
+  real distributions; a heuristic reference, not an optimum.
+
+Both also compare with DTC with unbounded alternatives where the root has at most
+2,000 of them (as benchmarks/dtc.py does). Times are CPU (``time.process_time``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from dtc import count_alternatives, rated_within  # noqa: E402
+
+from taems.dtc import schedule  # noqa: E402
+from taems.dtc.reference import normalisers_of, optimum  # noqa: E402
+from taems.errors import NoFeasibleSchedule  # noqa: E402
+from tests.dtc.gen import benchmark_structure, random_structure  # noqa: E402
+
+FAMILY_QAFS = ("q_min", "q_max", "q_sum", "q_exactly_one")
+UNBOUNDED_LIMIT = 2000
+
+
+def deterministic_structure(seed: int, n_methods: int = 30):
+    """``benchmark_structure``'s settings with point outcomes (``points=1``)."""
+    return random_structure(np.random.default_rng(30_000 + seed), n_methods, n_agents=3, windows=True,
+                            nle_rate=0.25, points=1, outcomes=1, qafs=FAMILY_QAFS)
+
+
+def family_structure(seed: int, n_methods: int = 30):
+    return benchmark_structure(np.random.default_rng(30_000 + seed), n_methods)
+
+
+def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: bool) -> None:
+    kind = "proposer on expected values" if means else "exact optimum"
+    print(f"## {name}: {count} instances, reference = {kind}, time limit {time_limit:g} s per solve")
+    ratios, cpu_dtc, cpu_ref, unproven, not_reproduced, strict, above = [], [], [], [], [], 0, []
+    no_schedule, model_earns, inexact, unb = [], 0, 0, []
+    for seed in range(count):
+        s = make(seed)
+        c = time.process_time()
+        try:
+            rated = schedule(s)
+        except NoFeasibleSchedule:
+            no_schedule.append(seed)
+            if not means:  # does any schedule the model admits earn? (weights: quality only)
+                got = optimum(s, normalisers=(1.0, 1.0, 1.0), criteria=(1, 0, 0), time_limit=time_limit)
+                model_earns += got.expected_quality > 0
+            continue
+        cpu_dtc.append(time.process_time() - c)
+        top = rated[0]
+        ref = optimum(s, normalisers=normalisers_of(rated), time_limit=time_limit, means=means)
+        cpu_ref.append(ref.cpu_seconds)
+        ratio = top.goodness / ref.goodness
+        ratios.append((ratio, seed))
+        if not means and not ref.optimal:
+            unproven.append((seed, ref.goodness, ref.bound, top.goodness / ref.bound))
+        if not ref.reproduced and not means:
+            not_reproduced.append(seed)
+        strict += ref.strict
+        inexact += not ref.evaluation_exact
+        if ratio > 1 + 1e-9:
+            above.append((ratio, seed))
+        if unbounded and count_alternatives(s) <= UNBOUNDED_LIMIT:
+            r = rated_within(top, schedule(s, alternatives=None, node_cap=None))
+            if r is not None:
+                unb.append((r, ratio, seed))
+    n = len(ratios)
+    within = sum(r >= 0.99 - 1e-12 for r, _ in ratios)
+    print(f"- compared: {n} (no schedule from the default run: {len(no_schedule)}"
+          + ("" if means else f"; the model finds one that earns on {model_earns} of them") + ")")
+    print(f"- focused top within 1% of the reference: {within}/{n} ({100 * within / max(1, n):.1f}%);"
+          f" equal (ratio >= 1 - 1e-9): {sum(r >= 1 - 1e-9 for r, _ in ratios)}/{n}")
+    worst = sorted(ratios)[:5]
+    print("- worst ratios: " + ", ".join(f"{r:.4f} (seed {sd})" for r, sd in worst))
+    if ratios:
+        print(f"- median ratio {statistics.median(r for r, _ in ratios):.4f}, mean {statistics.mean(r for r, _ in ratios):.4f}")
+    if above:
+        print(f"- the focused top beats the reference on {len(above)}: "
+              + ", ".join(f"{r:.4f} (seed {sd})" for r, sd in sorted(above, reverse=True)[:5]))
+    if not means:
+        print(f"- optimality proven: {n - len(unproven)}/{n}; solved again with earliest starts enforced:"
+              f" {strict}; engine does not reproduce the model's objective: {len(not_reproduced)} {not_reproduced[:10]}")
+        for seed, g, b, rb in unproven[:10]:
+            print(f"  - seed {seed}: not proven, best {g:.4f}, bound {b:.4f} (ratio at least {rb:.4f})")
+    else:
+        print(f"- proposed plans whose engine evaluation is not exact (propagated): {inexact}")
+    if cpu_ref:
+        srt = sorted(cpu_ref)
+        print(f"- reference CPU per instance: median {1000 * statistics.median(srt):.0f} ms,"
+              f" p95 {1000 * srt[int(0.95 * len(srt))]:.0f} ms, worst {1000 * srt[-1]:.0f} ms, total {sum(srt):.1f} s;"
+              f" scheduler (default) median {1000 * statistics.median(cpu_dtc):.1f} ms")
+    if unb:
+        w_u = sum(r >= 0.99 - 1e-12 for r, _, _ in unb)
+        w_r = sum(r >= 0.99 - 1e-12 for _, r, _ in unb)
+        print(f"- the {len(unb)} with at most {UNBOUNDED_LIMIT} root alternatives: within 1% of unbounded DTC"
+              f" {w_u}/{len(unb)}, of the reference {w_r}/{len(unb)}")
+    sys.stdout.flush()
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--count", type=int, default=200, help="instances per section (seeds 0..N-1)")
+    ap.add_argument("--only", nargs="*", choices=("det", "family"), help="sections to run")
+    ap.add_argument("--time-limit", type=float, default=20.0, help="seconds per MIP solve")
+    ap.add_argument("--no-unbounded", action="store_true", help="skip the unbounded-DTC comparison")
+    args = ap.parse_args()
+    started = time.process_time()
+    for name in args.only or ("det", "family"):
+        if name == "det":
+            run("deterministic variant (points=1)", deterministic_structure, args.count, args.time_limit,
+                not args.no_unbounded, means=False)
+        else:
+            run("benchmark family (benchmark_structure, 2-point outcomes)", family_structure, args.count,
+                args.time_limit, not args.no_unbounded, means=True)
+    print(f"(total CPU {time.process_time() - started:.0f} s)")
+
+
+if __name__ == "__main__":
+    main()

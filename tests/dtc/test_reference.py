@@ -1,0 +1,134 @@
+"""The MIP reference (taems.dtc.optimum) against exhaustive enumeration on small structures.
+
+Two exhaustive references, both through the engine (:func:`taems.dtc.schedule.evaluate`),
+both over the plans the model admits (every method of the plan runs and earns: a
+plan that runs a method for nothing, to make its agent wait, is left out, as the
+scheduler leaves it out):
+
+- ``brute_force``: every set of methods with at most one child of each
+  ``q_exactly_one`` holding methods of it, in every per-agent order; the model's
+  optimum must equal its best under the fixed objective;
+- ``exact_best``: every plan :func:`taems.dtc.exact` enumerates (each root alternative,
+  its methods that can earn, every order): part of the model's space, so the model's
+  optimum is at least its best, and equal where no better plan leaves out a method an
+  alternative needs.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from taems.dtc import schedule
+from taems.dtc.exact import _orders, all_alternatives
+from taems.dtc.problem import compile_problem
+from taems.dtc.schedule import evaluate
+from taems.errors import NoFeasibleSchedule
+from tests.dtc.gen import random_structure
+
+reference = pytest.importorskip("taems.dtc.reference")
+pytest.importorskip("highspy", reason="the MIP reference needs the 'reference' extra (highspy)")
+
+FAMILY = ("q_min", "q_max", "q_sum", "q_exactly_one")
+
+
+def small(seed: int, *, max_methods: int = 7, qafs=FAMILY):
+    """A small deterministic structure of the benchmark family's kind (windows, NLEs)."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(3, max_methods + 1))
+    return random_structure(rng, n, n_agents=int(rng.integers(1, 4)), windows=True, nle_rate=0.6, points=1,
+                            outcomes=1, qafs=qafs)
+
+
+def _goodness(ev, normalisers):
+    return reference.fixed_goodness(ev.expected_quality, ev.expected_duration, ev.expected_cost, normalisers)
+
+
+def _every_order(problem, methods):
+    per_agent = []
+    for a in range(len(problem.agent_names)):
+        mine = [k for k in methods if problem.methods[k].agent == a]
+        per_agent.append(list(itertools.permutations(mine)))
+    return itertools.product(*per_agent)
+
+
+def admitted(problem, methods) -> bool:
+    """At most one child of every q_exactly_one task has methods in the set."""
+    ms = set(methods)
+    for n, q in enumerate(problem.qaf):
+        if q == "q_exactly_one" and sum(1 for c in problem.children[n] if ms & set(problem.under[c])) > 1:
+            return False
+    return True
+
+
+def earns(problem, plan, ev) -> bool:
+    """Every method of the plan ran and earned (deterministic: one scenario)."""
+    return all(ev.run_probability[k] == 1.0 and ev.method_quality[k] > 0 for seq in plan for k in seq)
+
+
+def brute_force(structure, normalisers) -> float:
+    """Best fixed goodness over every admitted method set in every order (the empty plan too)."""
+    problem = compile_problem(structure)
+    M = len(problem.methods)
+    best = reference.fixed_goodness(0.0, 0.0, 0.0, normalisers)
+    cache: dict = {}
+    for r in range(1, M + 1):
+        for methods in itertools.combinations(range(M), r):
+            if not admitted(problem, methods):
+                continue
+            for plan in _every_order(problem, methods):
+                ev = evaluate(problem, tuple(plan), cache=cache)
+                if earns(problem, plan, ev):
+                    best = max(best, _goodness(ev, normalisers))
+    return best
+
+
+def exact_best(structure, normalisers) -> float:
+    """Best fixed goodness over the plans taems.dtc.exact enumerates."""
+    problem = compile_problem(structure)
+    best = -np.inf
+    cache: dict = {}
+    for alt in all_alternatives(problem):
+        for plan in _orders(problem, tuple(sorted(alt))):
+            ev = evaluate(problem, plan, cache=cache)
+            if earns(problem, plan, ev):
+                best = max(best, _goodness(ev, normalisers))
+    return best
+
+
+def cases(count: int, *, first_seed: int = 0, max_methods: int = 7):
+    """(seed, structure, normalisers of the scheduler's rated set) for ``count`` feasible ones."""
+    out, seed = [], first_seed
+    while len(out) < count:
+        s = small(seed, max_methods=max_methods)
+        try:
+            rated = schedule(s)
+        except NoFeasibleSchedule:
+            seed += 1
+            continue
+        out.append((seed, s, reference.normalisers_of(rated)))
+        seed += 1
+    return out
+
+
+def check(seed, s, normalisers):
+    got = reference.optimum(s, normalisers=normalisers, time_limit=None)
+    assert got.optimal and got.reproduced, (seed, got)
+    want = brute_force(s, normalisers)
+    assert got.goodness == pytest.approx(want, abs=1e-6), (seed, got.goodness, want)
+    ex = exact_best(s, normalisers)
+    assert got.goodness >= ex - 1e-6, (seed, got.goodness, ex)
+    return got, want, ex
+
+
+@pytest.mark.parametrize("seed,s,normalisers", cases(16), ids=lambda x: str(x) if isinstance(x, int) else "")
+def test_optimum_equals_exhaustive(seed, s, normalisers):
+    check(seed, s, normalisers)
+
+
+@pytest.mark.slow
+def test_optimum_equals_exhaustive_full():
+    for seed, s, nz in cases(200, first_seed=1000, max_methods=8):
+        check(seed, s, nz)
