@@ -74,7 +74,7 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
             continue
         cpu_dtc.append(time.process_time() - c)
         top = rated[0]
-        ref = optimum(s, normalisers=normalisers_of(rated), time_limit=time_limit, means=means)
+        ref = optimum(s, normalisers=normalisers_of(rated), time_limit=time_limit, proposer="best" if means else None)
         cpu_ref.append(ref.cpu_seconds)
         ratio = top.goodness / ref.goodness
         ratios.append((ratio, seed))

@@ -46,9 +46,11 @@ solution's plan is then run by the engine and, when the engine reproduces the
 model's objective, it is optimal. Otherwise the model is solved again with every
 start forced to its earliest time (``strict``).
 
-With ``means=True`` any structure with these QAFs is accepted: each distribution is
-replaced by its mean and the model proposes a plan, which the engine then evaluates
-exactly on the real distributions. That is a heuristic reference, not an optimum.
+With ``proposer`` set any structure with these QAFs is accepted: each distribution
+is replaced by its mean (``"mean"``; ``"safe"`` takes every duration at its largest
+value, so that deadlines hold in every outcome; ``"best"`` tries both) and the model
+proposes a plan, which the engine then evaluates exactly on the real distributions.
+That is a heuristic reference, not an optimum.
 
 Examples
 --------
@@ -58,8 +60,11 @@ Examples
 ...     Method("a", agent="A", outcomes=(Outcome.certain(quality=4, duration=2),)),
 ...     Method("b", agent="A", outcomes=(Outcome.certain(quality=6, duration=3),))))
 >>> best = optimum(s, normalisers=(10.0, 5.0, 0.0))  # doctest: +SKIP
->>> best.sequences, round(best.goodness, 3), best.optimal  # doctest: +SKIP
-((('b', 'a'),), 0.7, True)
+>>> sorted(best.sequences[0]), round(best.goodness, 3), best.optimal  # doctest: +SKIP
+(['a', 'b'], 0.7, True)
+
+(The examples are skipped by the doctest run, which cannot assume the solver is
+installed; ``tests/dtc/test_reference.py`` runs this one.)
 """
 
 from __future__ import annotations
@@ -67,7 +72,7 @@ from __future__ import annotations
 import itertools
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -130,14 +135,15 @@ class Optimum:
         The solver's upper bound on the model's optimum (``objective`` when optimal).
     optimal : bool
         The solver proved optimality and the engine reproduced the objective: for a
-        deterministic structure (not ``means``), no schedule the model admits does
+        deterministic structure (no ``proposer``), no schedule the model admits does
         better than ``goodness``.
     reproduced : bool
         ``abs(goodness - objective) <= 1e-6``.
     strict : bool
         Whether the model with earliest starts enforced had to be solved.
-    means : bool
-        The model ran on expected values (a proposer, not an optimum).
+    proposer : str or None
+        None for the exact model; else how the plan was proposed (``"mean"`` or
+        ``"safe"``): a heuristic reference, not an optimum.
     expected_quality, expected_duration, expected_cost : float
         The engine's evaluation of the plan on the structure's real distributions.
     evaluation_exact : bool
@@ -155,7 +161,7 @@ class Optimum:
     optimal: bool
     reproduced: bool
     strict: bool
-    means: bool
+    proposer: str | None
     expected_quality: float
     expected_duration: float
     expected_cost: float
@@ -368,14 +374,17 @@ def _point(d: Any, means: bool, what: str) -> float:
         return float(d.expected())
     if not d.is_point():
         raise ReferenceUnsupported(f"{what} is not a point distribution (deterministic structures only; "
-                                   "means=True proposes from expected values)")
+                                   "a proposer works from expected values)")
     return float(d.values[0])
 
 
-def _method_data(problem: Problem, means: bool) -> list[_MethodData]:
+def _method_data(problem: Problem, proposer: str | None) -> list[_MethodData]:
     out = []
     for m in problem.methods:
-        if means:
+        if proposer == "safe":
+            out.append(_MethodData(m.expected_quality, max(float(d.values[-1]) for d in m.duration), m.expected_cost))
+            continue
+        if proposer == "mean":
             out.append(_MethodData(m.expected_quality, m.expected_duration, m.expected_cost))
             continue
         if len(m.densities) != 1:
@@ -393,11 +402,11 @@ def _values(xs: set[float]) -> set[float]:
 class _Builder:
     """The MIP of one problem (see the module docstring)."""
 
-    def __init__(self, problem: Problem, means: bool, strict: bool) -> None:
+    def __init__(self, problem: Problem, proposer: str | None, strict: bool) -> None:
         self.p = p = problem
-        self.means = means
+        self.means = means = proposer is not None
         self.strict = strict
-        self.data = _method_data(p, means)
+        self.data = _method_data(p, proposer)
         for n, q in enumerate(p.qaf):
             if q and q not in SUPPORTED_QAFS:
                 raise ReferenceUnsupported(f"task {p.labels[n]!r} has QAF {q}, which the model does not express")
@@ -806,7 +815,7 @@ def optimum(
     normalisers: tuple[float, float, float],
     criteria: Any = None,
     time_limit: float | None = 60.0,
-    means: bool = False,
+    proposer: str | None = None,
     agent: str | None = None,
     root: str | None = None,
 ) -> Optimum:
@@ -824,10 +833,13 @@ def optimum(
     time_limit : float or None
         Seconds per solve (there may be two: relaxed, then strict). When it is hit the
         best solution found is returned with ``optimal`` False and ``bound`` the
-        solver's bound. None: no limit (the only fully deterministic setting).
-    means : bool
-        Replace every distribution by its mean and propose a plan (a heuristic
-        reference for stochastic structures); the plan is evaluated on the real ones.
+        solver's bound. None: no limit (the only setting whose result cannot depend on
+        the machine's speed).
+    proposer : {None, "mean", "safe", "best"}
+        None: the exact model (deterministic structures). Otherwise the model works on
+        expected values (``"safe"``: durations at their largest value) and proposes a
+        plan, evaluated by the engine on the real distributions; ``"best"`` keeps the
+        better of the two proposals.
     agent, root : optional
         As for :func:`taems.dtc.schedule`.
 
@@ -840,16 +852,28 @@ def optimum(
     SolverMissing
         highspy is not installed.
     ReferenceUnsupported
-        The structure is not deterministic (without ``means``), or uses a QAF, NLE or
+        The structure is not deterministic (without a proposer), or uses a QAF, NLE or
         power the model does not express exactly.
     """
+    if proposer not in (None, "mean", "safe", "best"):
+        raise ValueError(f"proposer must be None, 'mean', 'safe' or 'best', not {proposer!r}")
     started = time.process_time()
     options = resolve_criteria(criteria, structure)
     weights = _weights(options)
     problem = compile_problem(structure, agent=agent, root=root)
+    if proposer == "best":
+        got = [_optimum(problem, normalisers, weights, time_limit, p) for p in ("mean", "safe")]
+        best = max(got, key=lambda o: o.goodness)  # ties: the mean proposal
+    else:
+        best = _optimum(problem, normalisers, weights, time_limit, proposer)
+    return replace(best, cpu_seconds=time.process_time() - started)
+
+
+def _optimum(problem: Problem, normalisers: tuple[float, float, float], weights: tuple[float, float, float],
+             time_limit: float | None, proposer: str | None) -> Optimum:
     result = None
     for strict in (False, True):
-        builder = _Builder(problem, means, strict)
+        builder = _Builder(problem, proposer, strict)
         objective = builder.build(normalisers, weights)
         solved = _solve(builder.m, objective, time_limit)
         if solved.x is None:
@@ -861,7 +885,7 @@ def optimum(
         g = fixed_goodness(ev.expected_quality, ev.expected_duration, ev.expected_cost, normalisers, weights)
         reproduced = abs(g - solved.objective) <= _MATCH
         result = (plan, ev, g, solved, reproduced, strict)
-        if reproduced or means:
+        if reproduced or proposer is not None:
             break  # the relaxation's optimum is reachable: optimal for the strict model too
     assert result is not None
     plan, ev, g, solved, reproduced, strict = result
@@ -871,16 +895,16 @@ def optimum(
         goodness=g,
         objective=solved.objective,
         bound=solved.bound,
-        optimal=solved.optimal and reproduced and not means,
+        optimal=solved.optimal and reproduced and proposer is None,
         reproduced=reproduced,
         strict=strict,
-        means=means,
+        proposer=proposer,
         expected_quality=ev.expected_quality,
         expected_duration=ev.expected_duration,
         expected_cost=ev.expected_cost,
         evaluation_exact=ev.exact,
         status=solved.status,
-        cpu_seconds=time.process_time() - started,
+        cpu_seconds=0.0,
     )
 
 

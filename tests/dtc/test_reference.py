@@ -120,6 +120,8 @@ def check(seed, s, normalisers):
     assert got.goodness == pytest.approx(want, abs=1e-6), (seed, got.goodness, want)
     ex = exact_best(s, normalisers)
     assert got.goodness >= ex - 1e-6, (seed, got.goodness, ex)
+    top = schedule(s)[0]
+    assert top.goodness <= got.goodness + 1e-9, (seed, top.goodness, got.goodness)  # top is in the model's space
     return got, want, ex
 
 
@@ -132,3 +134,75 @@ def test_optimum_equals_exhaustive(seed, s, normalisers):
 def test_optimum_equals_exhaustive_full():
     for seed, s, nz in cases(200, first_seed=1000, max_methods=8):
         check(seed, s, nz)
+
+
+def test_module_example():
+    from taems.model import Method, Outcome, Task, TaskStructure
+
+    s = TaskStructure(forms=(
+        Task("T", qaf="q_sum", subtasks=("a", "b")),
+        Method("a", agent="A", outcomes=(Outcome.certain(quality=4, duration=2),)),
+        Method("b", agent="A", outcomes=(Outcome.certain(quality=6, duration=3),))))
+    best = reference.optimum(s, normalisers=(10.0, 5.0, 0.0))
+    assert (sorted(best.sequences[0]), round(best.goodness, 3), best.optimal) == (["a", "b"], 0.7, True)
+
+
+@pytest.mark.parametrize("seed", [3, 11, 20, 31, 47, 58])
+def test_q_sum_all(seed):
+    s = small(seed, qafs=FAMILY + ("q_sum_all",))
+    try:
+        rated = schedule(s)
+    except NoFeasibleSchedule:
+        pytest.skip("no schedule to take normalisers from")
+    check(seed, s, reference.normalisers_of(rated))
+
+
+def test_unsupported():
+    from taems.model import Distribution, Method, Outcome, Task, TaskStructure
+
+    seq = TaskStructure(forms=(
+        Task("T", qaf="q_seq_sum", subtasks=("a", "b")),
+        Method("a", agent="A", outcomes=(Outcome.certain(quality=4, duration=2),)),
+        Method("b", agent="A", outcomes=(Outcome.certain(quality=6, duration=3),))))
+    with pytest.raises(reference.ReferenceUnsupported, match="q_seq_sum"):
+        reference.optimum(seq, normalisers=(1.0, 1.0, 1.0))
+    coin = TaskStructure(forms=(
+        Task("T", qaf="q_max", subtasks=("a",)),
+        Method("a", agent="A", outcomes=(Outcome(quality=Distribution([0.0, 8.0], [0.5, 0.5]),
+                                                 duration=Distribution.point(2.0), cost=Distribution.point(0.0)),))))
+    with pytest.raises(reference.ReferenceUnsupported, match="point distribution"):
+        reference.optimum(coin, normalisers=(1.0, 1.0, 1.0))
+    got = reference.optimum(coin, normalisers=(4.0, 2.0, 0.0), proposer="mean")
+    assert got.sequences == (("a",),) and not got.optimal
+    assert got.expected_quality == pytest.approx(4.0)  # evaluated on the real distribution
+    with pytest.raises(reference.ReferenceUnsupported, match="raw goodness"):
+        reference.optimum(seq, normalisers=(1.0, 1.0, 1.0), criteria={"normalization": "minmax"})
+
+
+def test_proposer_on_the_family():
+    """On two-point outcomes the proposal is evaluated by the engine and rated with the
+    fixed normalisers; the same input gives the same answer."""
+    from taems.dtc.schedule import evaluate as engine_evaluate
+    from tests.dtc.gen import benchmark_structure
+
+    for seed in range(30_000, 30_100):  # the first with a schedule
+        s = benchmark_structure(np.random.default_rng(seed), 12)
+        try:
+            rated = schedule(s)
+            break
+        except NoFeasibleSchedule:
+            continue
+    nz = reference.normalisers_of(rated)
+    a = reference.optimum(s, normalisers=nz, proposer="best", time_limit=None)
+    b = reference.optimum(s, normalisers=nz, proposer="best", time_limit=None)
+    assert (a.sequences, a.goodness) == (b.sequences, b.goodness)
+    assert a.proposer in ("mean", "safe") and not a.optimal
+    problem = compile_problem(s)
+    index = problem.method_index
+    plan = tuple(tuple(index[x] for x in seq) for seq in a.sequences)
+    full = [()] * len(problem.agent_names)
+    for seq in plan:
+        full[problem.methods[seq[0]].agent] = seq
+    ev = engine_evaluate(problem, tuple(full), enum_limit=1 << 15)
+    assert a.goodness == pytest.approx(reference.fixed_goodness(ev.expected_quality, ev.expected_duration,
+                                                                ev.expected_cost, nz), abs=1e-9)
