@@ -20,18 +20,20 @@ import numpy as np
 from taems.dtc.alternatives import generate, members
 from taems.dtc.criteria import rate, resolve_criteria, sort_key
 from taems.dtc.problem import Problem, compile_problem, tree_index
-from taems.dtc.schedule import ENUM_LIMIT, Evaluation, order
+from taems.dtc.schedule import ENUM_LIMIT, Evaluation, may_earn, order, prepare
 from taems.dtc.types import CriteriaOptions, Schedule
 from taems.errors import NoFeasibleSchedule
 from taems.model import qaf as qafs
 from taems.model.distribution import DEFAULT_MAX_POINTS, Distribution
 from taems.model.structure import TaskStructure
 
-__all__ = ["schedule", "rate_schedules", "diagnose", "MAX_CHUNKS"]
+__all__ = ["schedule", "rate_schedules", "diagnose", "MAX_CHUNKS", "ROOT_TRIES"]
 
-#: When none of the K best root alternatives earns quality once evaluated, up to this
-#: many groups of K (in estimated order) are tried before giving up.
+#: On the fast path (single-method alternatives): when none of the K best earns
+#: quality, up to this many groups of K (in estimated order) are tried.
 MAX_CHUNKS = 2
+#: Groups of K root alternatives (best estimated first) tried until one earns quality.
+ROOT_TRIES = 2
 
 
 def schedule(
@@ -92,12 +94,16 @@ def schedule(
     fast = _fast_singletons(problem, options, alternatives, max_points)
     if fast is not None:
         return fast
+    if not may_earn(problem, range(len(problem.methods))):
+        # not even with every method, each at its earliest, can the root earn: no
+        # alternative can, so none is searched
+        raise NoFeasibleSchedule(diagnose(problem))
     found = _search(problem, options, alternatives, node_cap, enum_limit)
     if found is None:
         why = diagnose(problem)
         if node_cap is not None or alternatives is not None:
-            why = (f"the focused search (node_cap={node_cap}, the best {MAX_CHUNKS} groups of "
-                   f"{alternatives} root alternatives) found none that earns quality; "
+            why = (f"the focused search (node_cap={node_cap}, up to {ROOT_TRIES} x {alternatives} "
+                   f"root alternatives ordered) found none that earns quality; "
                    f"node_cap=None and alternatives=None search them all. {why}")
         raise NoFeasibleSchedule(why)
     return found
@@ -106,23 +112,34 @@ def schedule(
 def _search(
     problem: Problem, options: CriteriaOptions, alternatives: int | None, node_cap: int | None, enum_limit: int
 ) -> list[Schedule] | None:
+    """Order the K best root alternatives by estimate; their distinct plans form S.
+
+    Two alternatives that reduce to the same plan are one schedule; those whose
+    methods are the same once :func:`prepare` has dropped the ones that cannot earn
+    give the same plan, so only the first is ordered. Should none of the K earn
+    anything once ordered and evaluated, the next K are tried, up to ``ROOT_TRIES``
+    groups (estimates are only estimates)."""
     alts = generate(problem, options, node_cap=node_cap, root_cap=None)
-    masks = list(alts.masks)
+    masks = alts.masks
     K = len(masks) if alternatives is None else max(1, alternatives)
     cache: dict = {}
     seen: set = set()
-    # the K best root alternatives form S; should none of them earn anything once
-    # ordered and evaluated, the next K are tried (estimates are only estimates)
-    for lo in range(0, min(len(masks), K * MAX_CHUNKS), K):
+    prepared: set = set()
+    for lo in range(0, min(len(masks), K * ROOT_TRIES), K):
         rows: list[tuple[tuple[int, ...], Evaluation, tuple[int, ...]]] = []
         for mask in masks[lo : lo + K]:
-            ev, dropped = order(problem, members(mask), enum_limit=enum_limit, cache=cache)
+            ms = members(mask)
+            kept = prepare(problem, ms).methods
+            if kept in prepared:
+                continue  # the plan of an alternative already ordered
+            prepared.add(kept)
+            ev, dropped = order(problem, ms, enum_limit=enum_limit, cache=cache)
             if ev.plan in seen or not any(ev.plan):
                 # two alternatives that reduce to the same plan are one schedule; one
                 # that reduces to no method at all is none
                 continue
             seen.add(ev.plan)
-            rows.append((members(mask), ev, dropped))
+            rows.append((ms, ev, dropped))
         if rows and max(ev.expected_quality for _, ev, _ in rows) > 0:
             return rate_schedules(problem, rows, options)
     return None

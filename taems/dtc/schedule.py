@@ -46,7 +46,7 @@ from taems.dtc.propagate import propagate
 from taems.model import qaf as qafs
 from taems.model.distribution import DEFAULT_MAX_POINTS, Distribution
 
-__all__ = ["Evaluation", "evaluate", "order", "refine", "all_orders", "ENUM_LIMIT", "FINAL_ENUM_LIMIT", "plan_methods", "prepare", "settle"]
+__all__ = ["Evaluation", "evaluate", "order", "refine", "all_orders", "ENUM_LIMIT", "FINAL_ENUM_LIMIT", "plan_methods", "prepare", "settle", "may_earn", "earliest_quality"]
 
 #: Largest joint outcome space evaluated by full enumeration while searching orders.
 ENUM_LIMIT = 4096
@@ -541,24 +541,107 @@ def _local_search(
 
 
 def may_earn(problem: Problem, methods: Sequence[int]) -> bool:
-    """Whether some order of ``methods`` could give the root quality: every child of a
-    ``q_min``, ``q_sum_all`` or ``q_seq_min`` task, and some child of the others, has
-    a method that can earn (a necessary condition only)."""
-    keep = set(methods)
-    memo: dict[int, bool] = {}
+    """Whether some order of ``methods`` could give the root quality (a necessary
+    condition only): the root can earn in :func:`earliest_quality`'s relaxation.
 
-    def visit(n: int) -> bool:
-        if n not in memo:
+    Examples
+    --------
+    >>> from taems.dtc.problem import compile_problem
+    >>> from taems.model import Method, Outcome, Task, TaskStructure
+    >>> s = TaskStructure(forms=(Task("T", qaf="q_min", subtasks=("a", "b"), deadline=5),
+    ...     Method("a", agent="A", outcomes=(Outcome.certain(quality=1, duration=3),)),
+    ...     Method("b", agent="A", outcomes=(Outcome.certain(quality=1, duration=3),))))
+    >>> p = compile_problem(s)
+    >>> may_earn(p, (0,)), may_earn(p, (0, 1))  # b is missing; then each fits alone
+    (False, True)
+    """
+    return earliest_quality(problem, methods)[problem.root_index] < np.inf
+
+
+def earliest_quality(problem: Problem, methods: Sequence[int]) -> list[float]:
+    """Per node, a lower bound on the time it can first have quality > 0 when only
+    ``methods`` run (``inf``: never), from a relaxation that drops everything that
+    only delays or spoils: agents run all their methods at once, disables and
+    hinders' quality loss are ignored, each method takes its shortest outcome scaled
+    by the strongest speed-up its facilitates and hinders can give. A method then
+    earns from ``max(est, its enablers' times plus their shortest delays)`` plus that
+    duration, if that meets its deadline and some outcome has quality; a ``q_min``,
+    ``q_sum_all`` or ``q_seq_min`` task once every child earns (each weighted above
+    0), any other task once some child does. Any schedule's root earning quality
+    implies a finite bound at the root, so ``inf`` there proves that no order of
+    ``methods`` earns (the scheduler skips it, and raises at once when all methods
+    together cannot)."""
+    keep = set(methods)
+    info = _earn_info(problem)
+    t = [np.inf] * len(problem.labels)
+    for _ in range(len(problem.labels) + 1):  # passes until no bound improves (enables cross branches)
+        changed = False
+        for n in info.post_order:
             if problem.is_method[n]:
                 k = problem.method_of_node[n]
-                memo[n] = k in keep and problem.methods[k].max_quality > 0
+                if k not in keep or not info.can_earn[k]:
+                    continue
+                start = problem.methods[k].est
+                for source, delay in info.enablers[k]:
+                    start = max(start, (t[source] if source >= 0 else np.inf) + delay)
+                v = start + info.shortest[k]
+                if v > problem.methods[k].deadline + 1e-9:
+                    continue
             else:
-                kids = [visit(c) and w > 0 for c, w in zip(problem.children[n], problem.child_weights[n])]
-                every = qafs.canonical(problem.qaf[n]) in _EVERY_CHILD
-                memo[n] = bool(kids) and (all(kids) if every else any(kids))
-        return memo[n]
+                kids = [t[c] if w > 0 else np.inf for c, w in zip(problem.children[n], problem.child_weights[n])]
+                if not kids:
+                    continue
+                v = max(kids) if problem.qaf[n] in _EVERY_CHILD else min(kids)
+            if v < t[n]:
+                t[n] = v
+                changed = True
+        if not changed:
+            break
+    return t
 
-    return visit(problem.root_index)
+
+@dataclass(frozen=True)
+class _EarnInfo:
+    post_order: tuple[int, ...]  # children before parents
+    can_earn: tuple[bool, ...]  # per method: some outcome has quality > 0
+    shortest: tuple[float, ...]  # per method: shortest duration any NLE can give
+    enablers: tuple[tuple[tuple[int, float], ...], ...]  # per method: (source node, shortest delay)
+
+
+def _earn_info(problem: Problem) -> _EarnInfo:
+    got = problem.memo.get("earn-info")
+    if got is not None:
+        return got
+    from taems.model import nle as nles
+
+    order_: list[int] = []
+    seen: set[int] = set()
+    stack = [(problem.root_index, False)]
+    while stack:
+        n, done = stack.pop()
+        if done:
+            order_.append(n)
+            continue
+        if n in seen:
+            continue
+        seen.add(n)
+        stack.append((n, True))
+        stack.extend((c, False) for c in reversed(problem.children[n]) if c not in seen)
+    shortest = []
+    for m in problem.methods:
+        low = float(min(d.values.min() for d in m.duration)) if m.duration else 0.0
+        for e in m.effects:  # a factor is linear in the source's ratio (0..1): extremes at the ends
+            powers = (e.duration_power.min_value(), e.duration_power.max_value())
+            low *= max(0.0, min(nles.factors(e.kind, ratio=r, duration_power=x)[1] for r in (0.0, 1.0) for x in powers))
+        shortest.append(low)
+    info = _EarnInfo(
+        tuple(order_),
+        tuple(m.max_quality > 0 for m in problem.methods),
+        tuple(shortest),
+        tuple(tuple((g.source, g.delay.min_value()) for g in m.gates if g.kind == "enables") for m in problem.methods),
+    )
+    problem.memo["earn-info"] = info
+    return info
 
 
 #: QAFs that earn nothing unless every child does.
