@@ -7,8 +7,9 @@
 - Whatever stops it on the way: speak the blockade.
 - Nothing to carry: stay within voice range of the nearest Fire Brigade it has
   seen (``modeled.at.follow``), so its "rescued" message reaches it; else wait
-  beside the nearest known buried civilian (``modeled.at.wait_for_buried``); else
-  search unvisited buildings.
+  beside the nearest known buried civilian (``modeled.at.wait_for_buried``),
+  moving on to the next one it has not looked at lately while no FB digs there
+  (``modeled.at.seek_fire``); else search unvisited buildings.
 """
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ class AmbulanceTeam(ModeledAgent):
     def __init__(self, *args, **kwargs) -> None:  # noqa: ANN002, ANN003
         super().__init__(*args, **kwargs)
         self.carrying: EntityId | None = None
+        #: area -> the last cycle this AT waited there without seeing a digging FB
+        self._checked: dict[EntityId, int] = {}
 
     def decide(self) -> Command | None:
         self._track_load()
@@ -51,11 +54,19 @@ class AmbulanceTeam(ModeledAgent):
             if self._near_fire_brigade():
                 return Rest()  # beside a digging FB: its "rescued" message comes at once
         if self.config.wait_for_buried:
-            buried = self._nearest(self._buried())
-            if buried is not None:
-                if buried.position == self.position:
+            buried = self._buried()
+            if self.config.at_seek_fire:
+                # beside a buried civilian with no FB digging: an FB is digging
+                # (or will dig) another one, so look for it at the next
+                self._checked[self.position] = self.time
+                horizon = self.time - self.config.give_up_cycles
+                unchecked = [c for c in buried if self._checked.get(c.position, -math.inf) < horizon]
+                buried = unchecked or buried
+            target = self._nearest(buried)
+            if target is not None:
+                if target.position == self.position:
                     return Rest()
-                return self.travel(buried.position)
+                return self.travel(target.position)
         return self.search()
 
     def _near_fire_brigade(self) -> bool:

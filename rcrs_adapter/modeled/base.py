@@ -118,7 +118,7 @@ class Router:
         return None if best is None else best[1]
 
 
-def _door_roads(static_map: StaticMap) -> dict[EntityId, tuple[EntityId, ...]]:
+def door_roads(static_map: StaticMap) -> dict[EntityId, tuple[EntityId, ...]]:
     """Every building but the refuges, with the roads at its doors."""
     areas = static_map.areas
     return {
@@ -432,7 +432,7 @@ class ModeledAgent:
         (its inside is in sight through the door); the walk goes to that road."""
         from rcrs_adapter.sim.agents.pathfinding import per_map
 
-        door_roads = per_map(self.static_map, "modeled.door-roads", _door_roads)
+        at_doors = per_map(self.static_map, "modeled.door-roads", door_roads)
         doors: dict[EntityId, list[EntityId]] = {}
         mine = self.own_cluster()
         calling: set[EntityId] = set()
@@ -440,13 +440,13 @@ class ModeledAgent:
             areas = self.static_map.areas
             reach = self.voice_range_mm
             calling = {
-                b for b in door_roads
+                b for b in at_doors
                 if any(math.hypot(areas[b].x - x, areas[b].y - y) <= reach for _, x, y in self._calls)
             }
         for pass_ in ("calls", "mine", "all"):
             if pass_ == "calls" and not calling:
                 continue
-            for building, roads in door_roads.items():
+            for building, roads in at_doors.items():
                 if (pass_ == "calls" and building not in calling) or (pass_ == "mine" and building not in mine):
                     continue
                 if self.searched(building) or self.unreachable(building):
@@ -502,7 +502,7 @@ class ModeledAgent:
             self._cluster = clustering.areas(clustering.cluster_of(self.id))
         return self._cluster
 
-    def follow_target(self, kinds: Sequence[str], within: int = 0) -> EntityId | None:
+    def follow_target(self, kinds: Sequence[str], within: int = 0, starts: bool = False) -> EntityId | None:
         """The area where the teammate of ``kinds`` seen most recently was last seen,
         or None when one is within half the voice range now (or none is known, or,
         with ``within`` > 0, none was seen in the last ``within`` cycles): where to
@@ -515,7 +515,9 @@ class ModeledAgent:
                 continue
             if view.id in self.memory.missing:
                 continue
-            seen = self.memory.last_seen.get(view.id)
+            # with ``starts``, a teammate never seen counts as seen at its start
+            # position at time 0 (RCRS tells every agent where the others start)
+            seen = self.memory.last_seen.get(view.id, 0 if starts else None)
             if seen is None or (within > 0 and self.time - seen > within):
                 continue
             if seen == self.time and math.hypot(view.x - self.point[0], view.y - self.point[1]) <= self.voice_range_mm / 2:

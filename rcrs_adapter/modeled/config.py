@@ -86,6 +86,14 @@ class ModeledConfig:
     #: ``modeled.pf.follow_cycles``: the PF follows only teammates seen in the last
     #: this many cycles (0: however long ago, at the place it last saw them).
     follow_cycles: int = 0
+    #: ``modeled.pf.patrol_cycles``: a PF with nothing else to do and every road
+    #: seen walks to the nearest road it has not stood on in this many cycles
+    #: (0: it rests).
+    patrol_cycles: int = 0
+    #: ``modeled.pf.door_near_fire``: the ``door`` step takes the door nearest to
+    #: where a Fire Brigade was last seen (or started), not the one nearest the PF:
+    #: the FB digs the buried civilians nearest to it first.
+    door_near_fire: bool = False
 
     # --- every modeled agent ---------------------------------------------------------
     #: ``modeled.stuck_cycles``: a moving agent whose position has not changed for
@@ -115,6 +123,12 @@ class ModeledConfig:
     #: ``modeled.at.wait_for_buried``: an AT with nothing to carry waits beside the
     #: nearest known buried civilian (as the ADF sample AT does) instead of searching.
     wait_for_buried: bool = True
+    #: ``modeled.at.seek_fire``: an AT waiting beside a buried civilian where no FB
+    #: is digging moves on to the next known buried civilian it has not waited at
+    #: in the last ``give_up_cycles`` cycles (an FB is digging one of them, and its
+    #: "rescued" message reaches only 30 m); once it has looked at all, it waits at
+    #: the nearest.
+    at_seek_fire: bool = False
     #: ``modeled.fb.choice``: which known buried civilian an FB digs next:
     #: ``nearest`` (the nearest whose way in looks open), ``saveable`` (the same
     #: among those it expects to be alive when dug out and carried to a refuge) or
@@ -157,7 +171,7 @@ class ModeledConfig:
             raise ValueError(f"modeled.pf.idle must be follow, explore or rest, not {self.idle!r}")
         if len(self.weights) != 3:
             raise ValueError("modeled.pf.weights needs three numbers: quality,duration,cost")
-        unknown = set(self.idle_order) - {"refuge", "civilian", "teammate", "fire", "ambulance"}
+        unknown = set(self.idle_order) - {"refuge", "civilian", "door", "teammate", "start", "fire", "ambulance"}
         if unknown:
             raise ValueError(f"modeled.pf.idle_order: unknown step(s) {', '.join(sorted(unknown))}")
         if self.own_road not in ("all", "lane"):
@@ -184,6 +198,8 @@ _KEY_OF_FIELD = {
     "lane_margin_mm": "pf.lane_margin_mm",
     "idle_order": "pf.idle_order",
     "follow_cycles": "pf.follow_cycles",
+    "patrol_cycles": "pf.patrol_cycles",
+    "door_near_fire": "pf.door_near_fire",
     "stuck_cycles": "stuck_cycles",
     "give_up_after": "give_up_after",
     "give_up_cycles": "give_up_cycles",
@@ -193,6 +209,7 @@ _KEY_OF_FIELD = {
     "reroute_penalty_mm": "reroute_penalty_mm",
     "at_follow": "at.follow",
     "wait_for_buried": "at.wait_for_buried",
+    "at_seek_fire": "at.seek_fire",
     "fb_choice": "fb.choice",
     "travel_mm_per_cycle": "travel_mm_per_cycle",
     "damage_growth": "damage_growth",

@@ -28,7 +28,7 @@ import math
 from collections.abc import Sequence
 
 from rcrs_adapter.modeled import protocol
-from rcrs_adapter.modeled.base import AGENT_RADIUS_MM, ModeledAgent
+from rcrs_adapter.modeled.base import AGENT_RADIUS_MM, ModeledAgent, door_roads
 from rcrs_adapter.modeled.template import Candidate, PFTemplate
 from rcrs_adapter.sim.api import BlockadeView, Clear, ClearArea, Command, EntityId, Move, Rest, StaticMap
 
@@ -247,7 +247,9 @@ class PoliceForce(ModeledAgent):
         target = None
         if self.config.idle == "follow":
             steps = {"refuge": self._refuge_target, "civilian": self._civilian_target,
+                     "door": self._door_target,
                      "teammate": lambda: self.follow_target(("fire", "ambulance"), self.config.follow_cycles),
+                     "start": lambda: self.follow_target(("fire", "ambulance"), self.config.follow_cycles, starts=True),
                      "fire": lambda: self.follow_target(("fire",), self.config.follow_cycles),
                      "ambulance": lambda: self.follow_target(("ambulance",), self.config.follow_cycles)}
             for step in self.config.idle_order:
@@ -292,6 +294,41 @@ class PoliceForce(ModeledAgent):
                         roads.add(n)
         return self.router.nearest(self.position, roads)
 
+    def _door_target(self) -> EntityId | None:
+        """The nearest road at the door of a building the PF has not looked into,
+        where it has seen debris: a building that collapsed fills its door road
+        with debris (no FB or AT gets in until it is cleared), and buried
+        civilians are only in collapsed buildings and seen only through the door.
+        On the way the debris is cleared as a low-level obstacle; standing there
+        makes what is left own-road candidates, and the PF sees inside."""
+        from rcrs_adapter.sim.agents.pathfinding import per_map
+
+        roads = set()
+        for building, doors in per_map(self.static_map, "modeled.door-roads", door_roads).items():
+            if self.searched(building) or self.unreachable(building):
+                continue
+            roads.update(n for n in doors if self.memory.blockades_on(n) and not self.unreachable(n))
+        anchor = self._fire_anchor() if self.config.door_near_fire else None
+        if anchor is None or not roads:
+            return self.router.nearest(self.position, roads)
+        # the doors an FB needs first are those nearest to it: its next civilians
+        from_fb = self.router.distances(anchor)
+        mine = self.router.distances(self.position)
+        reachable = [r for r in roads if r in from_fb and r in mine]
+        return min(reachable, key=lambda r: (from_fb[r], mine[r], r), default=None)
+
+    def _fire_anchor(self) -> EntityId | None:
+        """Where the FB the PF knows of was last seen, or where it started (RCRS
+        tells every agent where the others start): the most recent one."""
+        best = None
+        for view in self.memory.humans.values():
+            if view.kind != "fire" or view.position not in self.static_map.areas:
+                continue
+            key = (-self.memory.last_seen.get(view.id, 0), view.id)
+            if best is None or key < best[0]:
+                best = (key, view.position)
+        return None if best is None else best[1]
+
     def _explore_target(self) -> EntityId | None:
         seen = self.memory.road_blockades  # roads seen at least once
         roads = [
@@ -299,4 +336,12 @@ class PoliceForce(ModeledAgent):
             if a.kind in ("road", "hydrant") and a.id not in seen and a.id not in self.memory.visited
             and not self.unreachable(a.id)
         ]
+        if not roads and self.config.patrol_cycles > 0:
+            # every road seen: walk again the roads not stood on lately (teammates
+            # and debris move on; resting in a corner hears and sees nobody)
+            since = self.time - self.config.patrol_cycles
+            roads = [
+                a.id for a in self.static_map.areas.values()
+                if a.kind in ("road", "hydrant") and self._stood_on.get(a.id, -1) < since and not self.unreachable(a.id)
+            ]
         return self.router.nearest(self.position, roads)
