@@ -60,7 +60,7 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
     kind = "proposer on expected values" if means else "exact optimum"
     print(f"## {name}: {count} instances, reference = {kind}, time limit {time_limit:g} s per solve")
     ratios, cpu_dtc, cpu_ref, unproven, not_reproduced, strict, above = [], [], [], [], [], 0, []
-    no_schedule, model_earns, inexact, unb = [], 0, 0, []
+    no_schedule, model_earns, inexact, unb = [], [], 0, []
     for seed in range(count):
         s = make(seed)
         c = time.process_time()
@@ -70,7 +70,8 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
             no_schedule.append(seed)
             if not means:  # does any schedule the model admits earn? (weights: quality only)
                 got = optimum(s, normalisers=(1.0, 1.0, 1.0), criteria=(1, 0, 0), time_limit=time_limit)
-                model_earns += got.expected_quality > 0
+                if got.expected_quality > 0:
+                    model_earns.append(seed)
             continue
         cpu_dtc.append(time.process_time() - c)
         top = rated[0]
@@ -93,7 +94,7 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
     n = len(ratios)
     within = sum(r >= 0.99 - 1e-12 for r, _ in ratios)
     print(f"- compared: {n} (no schedule from the default run: {len(no_schedule)}"
-          + ("" if means else f"; the model finds one that earns on {model_earns} of them") + ")")
+          + ("" if means else f"; the model finds one that earns on {len(model_earns)} of them: seeds {model_earns}") + ")")
     print(f"- focused top within 1% of the reference: {within}/{n} ({100 * within / max(1, n):.1f}%);"
           f" equal (ratio >= 1 - 1e-9): {sum(r >= 1 - 1e-9 for r, _ in ratios)}/{n}")
     worst = sorted(ratios)[:5]

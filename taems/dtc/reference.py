@@ -435,8 +435,7 @@ class _Builder:
         for k, m in enumerate(p.methods):  # or cannot make its deadline however facilitated
             if m.est + self.data[k].duration * self._min_factor(k, 1) > m.deadline + _TOL:
                 self.usable[k] = False
-        self._final_values: dict[int, set[float]] = {}
-        self._visiting: set[int] = set()
+        self._final_values: dict[tuple[int, frozenset[int]], set[float]] = {}
         self.m = _Model()
         self.horizon = self._horizon()
 
@@ -470,46 +469,72 @@ class _Builder:
         return min(self.horizon, self.p.methods[k].deadline)
 
     # -- value sets of NLE sources -------------------------------------------------------------
-    def final_values(self, k: int) -> set[float]:
-        """Every quality method ``k`` can earn when it runs."""
-        got = self._final_values.get(k)
-        if got is not None:
-            return got
-        if k in self._visiting:
-            raise ReferenceUnsupported("facilitates/hinders whose sources read each other (a cycle)")
-        self._visiting.add(k)
-        vals = {self.data[k].quality}
-        for combo in self.combos(k):
-            f = 1.0
-            for (e, _, pq, pd, pc), v in zip(self.effects[k], combo):
-                f *= self._factors(e, v, pq, pd, pc)[0]
-            vals.add(self.data[k].quality * f)
-        self._visiting.discard(k)
-        got = self._final_values[k] = _values(vals)
-        return got
+    def final_values(self, k: int, reading: frozenset[int] = frozenset()) -> set[float] | None:
+        """Every quality method ``k`` can earn when it runs, while the methods of
+        ``reading`` (each reads a source that ``k`` is under, so each starts after ``k``
+        finished) have not finished when ``k`` starts; None when they are too many
+        (an effect on ``k`` is modelled as continuous)."""
+        key = (k, reading)
+        if key not in self._final_values:
+            combos = self.combos(k, reading)
+            vals: set[float] | None = {self.data[k].quality}
+            if combos and None in combos[0]:
+                vals = None
+            else:
+                for combo in combos:
+                    vals.add(self.data[k].quality * self._combo_factors(k, combo)[0])  # type: ignore[union-attr]
+                vals = _values(vals)  # type: ignore[arg-type]
+            self._final_values[key] = vals
+        return self._final_values[key]
 
     def _factors(self, e: Any, value: float, pq: float, pd: float, pc: float) -> tuple[float, float, float]:
         r = nles.ratio(value, self.p.max_quality[e.source])
         return nles.factors(e.kind, ratio=r, quality_power=pq, duration_power=pd, cost_power=pc)
 
-    def at_values(self, node: int, skip: int) -> set[float]:
-        """Every quality ``node`` can have at a moment (methods finished by then; ``skip``,
-        the method reading it, has not)."""
+    def _combo_factors(self, k: int, combo: tuple[float | None, ...]) -> tuple[float, float, float]:
+        """Quality, duration and cost factors of the discrete effects on ``k`` at ``combo``."""
+        fq = fd = fc = 1.0
+        for (e, _, pq, pd, pc), v in zip(self.effects[k], combo):
+            if v is not None:
+                a, b, c = self._factors(e, v, pq, pd, pc)
+                fq, fd, fc = fq * a, fd * b, fc * c
+        return fq, fd, fc
+
+    def at_values(self, node: int, reading: frozenset[int]) -> set[float] | None:
+        """Every quality ``node`` can have at the moment the methods of ``reading`` start
+        (its methods finished by then; those of ``reading`` have not); None: too many."""
         p = self.p
         if p.is_method[node]:
             k = p.method_of_node[node]
-            if k < 0 or k == skip or not self.usable[k]:
+            if k < 0 or k in reading or not self.usable[k]:
                 return {0.0}
-            return {0.0} | self.final_values(k)
-        kids = [{w * v for v in self.at_values(c, skip)} for c, w in zip(p.children[node], p.child_weights[node])]
+            got = self.final_values(k, reading)
+            return None if got is None else {0.0} | got
+        kids = []
+        for c, w in zip(p.children[node], p.child_weights[node]):
+            vals = self.at_values(c, reading)
+            if vals is None:
+                return None
+            kids.append({w * v for v in vals})
         return _fold(p.qaf[node], kids)
 
-    def combos(self, k: int) -> list[tuple[float, ...]]:
-        sets = [sorted(self.at_values(e.source, k)) for e, _, _, _, _ in self.effects[k]]
-        n = int(np.prod([len(s) for s in sets])) if sets else 0
-        if n > VALUE_LIMIT:
-            raise ReferenceUnsupported(f"method {self.p.methods[k].label!r}: {n} combinations of NLE source values")
-        return list(itertools.product(*sets)) if sets else []
+    def combos(self, k: int, reading: frozenset[int] = frozenset()) -> list[tuple[float | None, ...]]:
+        """The combinations of values ``k``'s NLE sources can have when it starts; the
+        entry of an effect whose source takes too many values is None (at most one)."""
+        if not self.effects[k]:
+            return []
+        sets = [self.at_values(e.source, reading | {k}) for e, _, _, _, _ in self.effects[k]]
+        sizes = [len(v) if v is not None else 0 for v in sets]
+        if sets.count(None) == 0 and int(np.prod(sizes)) > VALUE_LIMIT:
+            sets[int(np.argmax(sizes))] = None  # the largest becomes continuous
+        if sets.count(None) > 1:
+            raise ReferenceUnsupported(f"method {self.p.methods[k].label!r}: two NLE sources with too many "
+                                       "quality values")
+        choices = [[None] if v is None else sorted(v) for v in sets]
+        if int(np.prod([len(c) for c in choices])) > VALUE_LIMIT:
+            raise ReferenceUnsupported(f"method {self.p.methods[k].label!r}: too many combinations of NLE "
+                                       "source values")
+        return list(itertools.product(*choices))
 
     # -- building ------------------------------------------------------------------------------
     def build(self, normalisers: tuple[float, float, float], weights: tuple[float, float, float]) -> _Expr:
@@ -530,7 +555,8 @@ class _Builder:
                 self.q[k], self.dur[k], self.cost[k] = self.x[k] * d.quality, self.x[k] * d.duration, self.x[k] * d.cost
                 self.qmax[k] = d.quality
             else:  # a variable, set by _effects: a source reads it before that runs
-                self.qmax[k] = max(self.final_values(k))
+                vals = self.final_values(k)
+                self.qmax[k] = d.quality * self._max_factor(k, 0) if vals is None else max(vals)
                 self.q[k] = m.var(0.0, self.qmax[k])
             self.f[k] = m.var(p.methods[k].est, self.latest(k))
         for k in range(M):  # effects after every method has its finish variable
@@ -565,28 +591,70 @@ class _Builder:
 
     def _effects(self, k: int) -> None:
         """Quality, duration and cost of method ``k`` under its facilitates and hinders:
-        one binary per combination of its sources' values (they pick the factors)."""
+        one binary per combination of its sources' values (they pick the factors); an
+        effect whose source takes too many values enters linearly, through its ratio
+        ``r`` (factors ``1 +- p r``) times those binaries."""
         m, d = self.m, self.data[k]
         combos = self.combos(k)
         mu = [m.binary() for _ in combos]
         m.eq(sum(mu, _Expr()), self.x[k])
+        cont = [j for j, v in enumerate(combos[0]) if v is None]
+        slope = (0.0, 0.0, 0.0)
+        if cont:
+            e, delay, pq, pd, pc = self.effects[k][cont[0]]
+            r = self._ratio(e.source, self.s[k] - delay, k)
+            sign = 1.0 if e.kind == "facilitates" else -1.0
+            slope = (sign * pq, -sign * pd, -sign * pc)
         q = dur = c = _Expr()
         for combo, b in zip(combos, mu):
-            fq = fd = fc = 1.0
-            for (e, _, pq, pd, pc), v in zip(self.effects[k], combo):
-                a, b_, c_ = self._factors(e, v, pq, pd, pc)
-                fq, fd, fc = fq * a, fd * b_, fc * c_
-            q, dur, c = q + b * (d.quality * fq), dur + b * (d.duration * fd), c + b * (d.cost * fc)
+            fq, fd, fc = self._combo_factors(k, combo)
+            part = b
+            if cont:  # b * (1 + slope r): b r linearised (b binary, r in [0, 1])
+                br = m.var(0.0, 1.0)
+                m.le(br, b)
+                m.le(br, r)
+                m.le(r - (1 - b), br)
+            for which, (base, f) in enumerate(((d.quality, fq), (d.duration, fd), (d.cost, fc))):
+                part = b * (base * f)
+                if cont:
+                    part = part + br * (base * f * slope[which])
+                if which == 0:
+                    q = q + part
+                elif which == 1:
+                    dur = dur + part
+                else:
+                    c = c + part
         m.eq(self.q[k], q)
         self.dur[k], self.cost[k] = dur, c
         for j, (e, delay, _, _, _) in enumerate(self.effects[k]):
+            if j in cont:
+                continue
             at, ub = self.quality_at(e.source, self.s[k] - delay, k)
             chosen = _Expr()
             for combo, b in zip(combos, mu):
-                chosen = chosen + b * combo[j]
-            big = ub + max(v[j] for v in combos) + 1.0
+                chosen = chosen + b * combo[j]  # type: ignore[operator]
+            big = ub + max(v[j] for v in combos) + 1.0  # type: ignore[type-var]
             m.le(chosen - at, big * (1 - self.x[k]))
             m.le(at - chosen, big * (1 - self.x[k]))
+
+    def _ratio(self, source: int, t: _Expr, skip: int) -> _Expr:
+        """``min(1, Qs(t) / Qs_max)`` of an NLE source read by ``skip`` at ``t``."""
+        m = self.m
+        at, ub = self.quality_at(source, t, skip)
+        top = self.p.max_quality[source]
+        if top <= 0:
+            return _Expr()
+        share = at * (1.0 / top)
+        if ub <= top:
+            return share
+        r = m.var(0.0, 1.0)
+        over = m.binary()  # Qs above its nominal maximum: r = 1
+        big = ub / top
+        m.le(r, share)
+        m.le(over, r)  # over: r = 1
+        m.le(share - big * over, r)  # not over: r = share
+        m.le(over, share)  # over only where share >= 1
+        return r
 
     def quality_at(self, node: int, t: _Expr, skip: int) -> tuple[_Expr, float]:
         """The quality of ``node`` counting its methods finished by ``t`` (and an upper bound)."""
@@ -785,21 +853,22 @@ class _Builder:
             m.le(self.s[k], b + (2 * H) * (1 - zc))
 
 
-def _fold(qaf: str, kids: list[set[float]]) -> set[float]:
-    """Every value ``qaf`` takes over children taking any of their values."""
+def _fold(qaf: str, kids: list[set[float]]) -> set[float] | None:
+    """Every value ``qaf`` takes over children taking any of their values (None: more
+    than :data:`VALUE_LIMIT`)."""
     if not kids:
         return {0.0}
     if qaf == "q_exactly_one":  # at most one child has methods: the others are 0
-        out = set().union(*kids)
+        out = _values(set().union(*kids))
     else:
         op = {"q_sum": lambda a, b: a + b, "q_max": max, "q_min": min,
               "q_sum_all": lambda a, b: a + b if a > 0 and b > 0 else 0.0}[qaf]
-        out = kids[0]
+        out = _values(kids[0])
         for ks in kids[1:]:
             out = _values({op(a, b) for a in out for b in ks})
             if len(out) > VALUE_LIMIT:
-                raise ReferenceUnsupported(f"an NLE source takes more than {VALUE_LIMIT} quality values")
-    return _values(out)
+                return None
+    return out if len(out) <= VALUE_LIMIT else None
 
 
 def _plan(builder: _Builder, x: np.ndarray) -> tuple[tuple[int, ...], ...]:

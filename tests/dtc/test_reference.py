@@ -206,3 +206,17 @@ def test_proposer_on_the_family():
     ev = engine_evaluate(problem, tuple(full), enum_limit=1 << 15)
     assert a.goodness == pytest.approx(reference.fixed_goodness(ev.expected_quality, ev.expected_duration,
                                                                 ev.expected_cost, nz), abs=1e-9)
+
+
+def test_continuous_effects(monkeypatch):
+    """With the value limit at 1 every facilitates/hinders enters through its ratio
+    (the form large NLE sources get): the same optima."""
+    monkeypatch.setattr(reference, "VALUE_LIMIT", 1)
+    checked = 0
+    for seed, s, nz in cases(16):
+        try:
+            check(seed, s, nz)
+        except reference.ReferenceUnsupported:
+            continue  # two effects on one method: at most one may be continuous
+        checked += 1
+    assert checked >= 12
