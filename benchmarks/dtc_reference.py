@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -132,6 +133,14 @@ def main() -> None:
     ap.add_argument("--no-unbounded", action="store_true", help="skip the unbounded-DTC comparison")
     args = ap.parse_args()
     started = time.process_time()
+    try:  # which scheduler is measured (the figure moves with it)
+        rev = subprocess.run(["git", "describe", "--always", "--dirty"], cwd=ROOT, capture_output=True, text=True,
+                             check=False).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--short", "--", "taems"], cwd=ROOT, capture_output=True,
+                               text=True, check=False).stdout.split()[1::2]
+    except OSError:
+        rev, dirty = "?", []
+    print(f"(checkout {rev or '?'}" + (f"; changed under taems/: {', '.join(dirty)}" if dirty else "") + ")")
     for name in args.only or ("det", "family"):
         if name == "det":
             run("deterministic variant (points=1)", deterministic_structure, args.count, args.time_limit,
