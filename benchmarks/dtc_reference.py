@@ -57,11 +57,12 @@ def family_structure(seed: int, n_methods: int = 30):
     return benchmark_structure(np.random.default_rng(30_000 + seed), n_methods)
 
 
-def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: bool) -> None:
+def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: bool, show: int = 0) -> None:
     kind = "proposer on expected values" if means else "exact optimum"
     print(f"## {name}: {count} instances, reference = {kind}, time limit {time_limit:g} s per solve")
     ratios, cpu_dtc, cpu_ref, unproven, not_reproduced, strict, above = [], [], [], [], [], 0, []
     no_schedule, model_earns, inexact, unb = [], [], 0, []
+    plans: dict = {}
     for seed in range(count):
         s = make(seed)
         c = time.process_time()
@@ -80,6 +81,7 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
         cpu_ref.append(ref.cpu_seconds)
         ratio = top.goodness / ref.goodness
         ratios.append((ratio, seed))
+        plans[seed] = (top, ref)
         if not means and not ref.optimal:
             unproven.append((seed, ref.goodness, ref.bound, top.goodness / ref.bound))
         if not ref.reproduced and not means:
@@ -102,6 +104,11 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
     print("- worst ratios: " + ", ".join(f"{r:.4f} (seed {sd})" for r, sd in worst))
     if ratios:
         print(f"- median ratio {statistics.median(r for r, _ in ratios):.4f}, mean {statistics.mean(r for r, _ in ratios):.4f}")
+    for r, sd in worst[:show]:
+        top, ref = plans[sd]
+        print(f"  - seed {sd}: top E[Q] {top.expected_quality:.3g} E[D] {top.expected_duration:.3g} E[C]"
+              f" {top.expected_cost:.3g} {top.sequences}; reference E[Q] {ref.expected_quality:.3g} E[D]"
+              f" {ref.expected_duration:.3g} E[C] {ref.expected_cost:.3g} {ref.sequences}")
     if above:
         print(f"- the focused top beats the reference on {len(above)}: "
               + ", ".join(f"{r:.4f} (seed {sd})" for r, sd in sorted(above, reverse=True)[:5]))
@@ -131,6 +138,7 @@ def main() -> None:
     ap.add_argument("--only", nargs="*", choices=("det", "family"), help="sections to run")
     ap.add_argument("--time-limit", type=float, default=20.0, help="seconds per MIP solve")
     ap.add_argument("--no-unbounded", action="store_true", help="skip the unbounded-DTC comparison")
+    ap.add_argument("--show", type=int, default=0, help="print the plans of the N worst ratios")
     args = ap.parse_args()
     started = time.process_time()
     try:  # which scheduler is measured (the figure moves with it)
@@ -144,10 +152,10 @@ def main() -> None:
     for name in args.only or ("det", "family"):
         if name == "det":
             run("deterministic variant (points=1)", deterministic_structure, args.count, args.time_limit,
-                not args.no_unbounded, means=False)
+                not args.no_unbounded, means=False, show=args.show)
         else:
             run("benchmark family (benchmark_structure, 2-point outcomes)", family_structure, args.count,
-                args.time_limit, not args.no_unbounded, means=True)
+                args.time_limit, not args.no_unbounded, means=True, show=args.show)
     print(f"(total CPU {time.process_time() - started:.0f} s)")
 
 
