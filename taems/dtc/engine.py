@@ -419,10 +419,11 @@ class _Step:
     when: Array  # (S,)
     stuck: NDArray[np.bool_]  # (S,)
     active: NDArray[np.bool_]  # (S,)
+    cand: Array  # (A, S) when each agent could act next (inf: not yet known)
 
     def take(self, cols: NDArray[np.int64]) -> "_Step":
         return _Step(self.nxt[:, cols], self.skip[:, cols], self.best[cols], self.when[cols], self.stuck[cols],
-                     self.active[cols])
+                     self.active[cols], self.cand[:, cols])
 
 
 def _choose(
@@ -485,7 +486,7 @@ def _choose(
         first = np.argmax(pending, axis=0)
         best = np.where(stuck, first, best)
         when = np.where(stuck, free[best, cols], when)
-    return _Step(nxt, skip, best, when, stuck, pending.any(axis=0))
+    return _Step(nxt, skip, best, when, stuck, pending.any(axis=0), cand)
 
 
 def _advance(problem: Problem, st: _State, scen: Scenarios, step: _Step, ptr: NDArray[np.int64], free: Array) -> None:
@@ -836,6 +837,7 @@ class _MergePlan:
     need_finish: frozenset[int]
     need_ran: frozenset[int]
     quality_unread: frozenset[int]  # children of a q_seq_last task but its last: only "ran" counts
+    outran: frozenset[int]  # children of a q_last task a sibling always outlasts: nothing read
     ordered: frozenset[int]  # q_seq_* tasks whose order check holds by construction
     folds: tuple[tuple[int, tuple[int, ...]], ...]  # foldable task, methods to wait for (bottom-up)
     combines: tuple[int, ...]  # tasks whose done children combine into one (``_combine``)
@@ -843,18 +845,24 @@ class _MergePlan:
     supports: dict[int, tuple[Array, Array, Array, Array]]
 
 
-def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergePlan:
+def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]], never_instant: bool = False) -> _MergePlan:
     p = problem
     plan = {k for seq in sequences for k in seq}
     readers: dict[int, set[int]] = {k: set() for k in plan}
     agent_of = {k: a for a, seq in enumerate(sequences) for k in seq}
     position = {k: i for seq in sequences for i, k in enumerate(seq)}
     late: dict[int, set[int]] = {}
+    # a reader that has ended before j starts never sees j (its reads are vacuous)
+    before = _ended_before(p, sequences, plan)
+    seen_quality: set[int] = set()  # methods whose quality some reader uses
+    seen_positive: set[int] = set()  # ... whose quality > 0 (activation) some reader uses
     for k in plan:
         m = p.methods[k]
         for e in m.gates:
             for j in plan.intersection(p.under[e.source]) if e.source >= 0 else ():
-                readers[j].add(k)
+                if k not in before[j]:
+                    readers[j].add(k)
+                    seen_positive.add(j)
         for e in m.effects:
             if e.source < 0:
                 continue
@@ -863,9 +871,12 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
                 # everything below the source has ended when k starts: k reads the
                 # source's final state, which stays (not absorbed) until k started
                 late.setdefault(e.source, set()).add(k)
+                seen_quality |= src
                 continue
             for j in src:
-                readers[j].add(k)
+                if k not in before[j]:
+                    readers[j].add(k)
+                    seen_quality.add(j)
         for j in plan.intersection(m.after):
             # k waits for j's finish unless that is implied (see _ends_before: its
             # agent is not free before j ended)
@@ -894,6 +905,12 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
         visit(n)
     ordered = frozenset(n for n in range(len(p.labels))
                         if p.qaf[n] in qafs.SEQUENCE and _disjoint(p, p.children[n], plan))
+    live_kids = {n: [c for c in p.children[n] if plan.intersection(p.under[c])] for n in range(len(p.labels))
+                 if p.qaf[n] == "q_last"}
+    outrun = {} if not never_instant else {
+        n: frozenset(c for c in kids if len(parents[c]) == 1 and c not in late
+                     and _outlasted(p, sequences, plan, c, kids))
+        for n, kids in live_kids.items()}
     changed = True
     while changed:  # parents first; repeated until nothing changes (shared subtasks)
         changed = False
@@ -907,6 +924,14 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
                 seq = name in qafs.SEQUENCE and len(kids) > 1
                 if q in ordered:
                     s_, f_ = q in need_s, q in need_f
+                elif q in outrun and q not in need_s:
+                    # q_last: a child some sibling always outlasts is never its last
+                    # finisher, and nothing else of it is read; a child is compared
+                    # (its finish read) only against siblings that can outlast it
+                    if n in outrun[q]:
+                        continue
+                    f_ = q in need_f or len(live_kids[q]) - len(outrun[q]) > 1
+                    s_ = False
                 else:
                     s_ = q in need_s or name == "q_sync_sum" or (seq and kids.index(n) > 0)
                     f_ = q in need_f or name == "q_last" or (seq and kids.index(n) < len(kids) - 1)
@@ -928,11 +953,24 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
         if below:
             wait = set(below).union(*(readers[k] for k in below))
             folds.append((n, tuple(sorted(wait))))
+    outran = frozenset(c for q, cs in outrun.items() if q not in need_s for c in cs)
     quality_unread = frozenset(
         c for c, ps in parents.items()
         if len(ps) == 1 and p.qaf[ps[0]] == "q_seq_last" and c != p.children[ps[0]][-1] and c in need_r
         and c not in late  # an NLE reads its quality
     )
+    unread_memo: dict[int, bool] = {}
+
+    def unread(n: int) -> bool:
+        """Is nothing of ``n``'s final quality read on the way to the root?"""
+        if n not in unread_memo:
+            ps = parents.get(n, ())
+            unread_memo[n] = n in quality_unread or n in outran or (bool(ps) and all(unread(q) for q in ps))
+        return unread_memo[n]
+
+    # what of each method's outcome is read decides which of its outcomes can be merged
+    level = {k: "full" if k in seen_quality or not unread(p.methods[k].node)
+             else "positive" if k in seen_positive else "none" for k in plan}
     combines = tuple(
         n for n, _ in folds
         if p.qaf[n] in _DECOMPOSABLE and all(w == 1 for w in p.child_weights[n]) and len(p.children[n]) > 1
@@ -947,11 +985,12 @@ def _merge_plan(problem: Problem, sequences: Sequence[Sequence[int]]) -> _MergeP
         late={n: tuple(sorted(v)) for n, v in late.items()},
         need_start=frozenset(need_s), need_finish=frozenset(need_f), need_ran=frozenset(need_r),
         quality_unread=quality_unread,
+        outran=outran,
         ordered=ordered,
         folds=tuple(folds),
         combines=combines,
         parents={n: tuple(v) for n, v in parents.items()},
-        supports={k: _merged_support(problem, k) for k in plan},
+        supports={k: _merged_support(problem, k, level[k]) for k in plan},
     )
 
 
@@ -971,6 +1010,51 @@ def _ends_before(problem: Problem, sequences: Sequence[Sequence[int]], agent_of:
                for r in sequences[a][: position[k]])
 
 
+def _ended_before(problem: Problem, sequences: Sequence[Sequence[int]], plan: set[int]) -> dict[int, set[int]]:
+    """Per plan method, the plan methods that have ended (or been skipped) whenever it
+    starts: earlier ones of its agent, those it waits for (``MethodInfo.after``), and
+    theirs in turn."""
+    key = ("ended-before", tuple(map(tuple, sequences)))
+    got = problem.memo.get(key)
+    if got is not None:
+        return got
+    direct = {k: set(seq[:i]) | (plan & set(problem.methods[k].after)) for seq in sequences for i, k in enumerate(seq)}
+    out: dict[int, set[int]] = {}
+
+    def visit(k: int, path: frozenset[int]) -> set[int]:
+        if k in out:
+            return out[k]
+        acc = set(direct[k])
+        for j in direct[k]:
+            if j not in path:  # a cycle would make the plan wait forever (not merged)
+                acc |= visit(j, path | {j})
+        out[k] = acc
+        return acc
+
+    for k in direct:
+        visit(k, frozenset([k]))
+    problem.memo[key] = out
+    return out
+
+
+def _outlasted(problem: Problem, sequences: Sequence[Sequence[int]], plan: set[int], child: int,
+               siblings: Sequence[int]) -> bool:
+    """True when some other of ``siblings`` has a method that always runs (no enables
+    or disables gate) and starts only after every plan method below ``child`` has
+    ended: with positive durations (:func:`_never_instant`) that sibling finishes
+    strictly later, so ``child`` is never a ``q_last`` task's last finisher."""
+    mine = plan.intersection(problem.under[child])
+    before = _ended_before(problem, sequences, plan)
+    for c in siblings:
+        if c == child:
+            continue
+        for j in plan.intersection(problem.under[c]):
+            gated = any(g.kind in ("enables", "disables") for g in problem.methods[j].gates)
+            if not gated and j not in mine and mine <= before[j]:
+                return True
+    return False
+
+
 def _disjoint(problem: Problem, nodes: Sequence[int], plan: set[int]) -> bool:
     seen: set[int] = set()
     for n in nodes:
@@ -981,19 +1065,31 @@ def _disjoint(problem: Problem, nodes: Sequence[int], plan: set[int]) -> bool:
     return True
 
 
-def _merged_support(problem: Problem, k: int) -> tuple[Array, Array, Array, Array]:
+def _merged_support(problem: Problem, k: int, level: str = "full") -> tuple[Array, Array, Array, Array]:
     """Method ``k``'s (quality, duration) support with equal pairs merged, each with
-    its conditional mean cost (costs only add up)."""
-    key = ("merged-support", k)
+    its conditional mean cost (costs only add up).
+
+    ``level`` says what of the quality anything reads: ``"full"`` its value,
+    ``"positive"`` only whether it is > 0 (an enables or disables source), ``"none"``
+    nothing (a method whose quality no QAF on the way to the root and no reader
+    looks at). Outcomes equal in duration and in what is read are merged too, with
+    their conditional mean quality: the method's expected quality stays exact (it is
+    only ever scaled, by a factor independent of its own outcome, or zeroed by a
+    deadline, which depends on the duration alone)."""
+    key = ("merged-support", k, level)
     got = problem.memo.get(key)
     if got is None:
         q, d, c, w = _method_support(problem, k, False)
-        pairs, inv = np.unique(np.stack([q, d]), axis=1, return_inverse=True)
+        seen = q if level == "full" else (q > 0).astype(np.float64) if level == "positive" else np.zeros_like(q)
+        pairs, inv = np.unique(np.stack([seen, d]), axis=1, return_inverse=True)
         inv = inv.ravel()
-        pw = np.bincount(inv, weights=w, minlength=pairs.shape[1])
-        pc = np.bincount(inv, weights=w * c, minlength=pairs.shape[1])
+        n = pairs.shape[1]
+        pw = np.bincount(inv, weights=w, minlength=n)
+        pq = np.bincount(inv, weights=w * q, minlength=n)
+        pc = np.bincount(inv, weights=w * c, minlength=n)
         keep = pw > 0
-        got = problem.memo[key] = (pairs[0][keep], pairs[1][keep], pc[keep] / pw[keep], pw[keep] / pw.sum())
+        qv = pairs[0][keep] if level == "full" else pq[keep] / pw[keep]
+        got = problem.memo[key] = (qv, pairs[1][keep], pc[keep] / pw[keep], pw[keep] / pw.sum())
     return got
 
 
@@ -1030,7 +1126,8 @@ def execute_merged(problem: Problem, sequences: Sequence[Sequence[int]], *, limi
     ms = sorted(plan)
     if _random_variables(problem, ms):
         return None
-    mp = _merge_plan(problem, sequences)
+    free_order = _never_instant(problem, ms)
+    mp = _merge_plan(problem, sequences, free_order)
     A, P = len(sequences), len(ms)
     seqs = [np.array(list(seq) + [-1], dtype=np.int64) for seq in sequences]
     cur = _Carried(np.ones(1), np.zeros((A, 1), dtype=np.int64), np.zeros((A, 1)), np.zeros(1), np.zeros(1),
@@ -1057,6 +1154,8 @@ def execute_merged(problem: Problem, sequences: Sequence[Sequence[int]], *, limi
             break
         if step.stuck.any():  # a plan that waits forever: what is forgotten could matter
             return None
+        if free_order:
+            _releasing_first(step, size_of, mp, cur.ptr)
         cols = np.arange(S)
         k_col = np.where(step.active, step.nxt[step.best, cols], -1)
         counts = np.where(k_col >= 0, size_of[np.maximum(k_col, 0)], 1)
@@ -1107,6 +1206,56 @@ def execute_merged(problem: Problem, sequences: Sequence[Sequence[int]], *, limi
                     for name in ("start", "finish", "method_quality", "run_probability")), peak=peak)
 
 
+def _never_instant(problem: Problem, methods: Sequence[int]) -> bool:
+    """True when no method of ``methods`` can finish the moment it starts: every
+    duration in its support, scaled by the smallest duration factor its
+    facilitates/hinders can give, is positive. Then nothing a method does at time t
+    is seen by another method deciding at t (an NLE or enables source is read only
+    once it has finished, a disabler once active), so events at the same time can be
+    carried out in any order with the same result."""
+    for k in methods:
+        m = problem.methods[k]
+        low = float(min(d.values.min() for d in m.duration)) if m.duration else 0.0
+        for e in m.effects:
+            # a factor is linear in the source's ratio (0..1): its extremes are at the ends
+            powers = (e.duration_power.min_value(), e.duration_power.max_value())
+            low *= max(0.0, min(nles.factors(e.kind, ratio=r, duration_power=x)[1] for r in (0.0, 1.0) for x in powers))
+        if not low > 1e-6:
+            return False
+    return True
+
+
+def _releasing_first(step: _Step, size_of: NDArray[np.int64], mp: _MergePlan, ptr: NDArray[np.int64]) -> None:
+    """Where several agents can act at the same moment (the order is free under
+    :func:`_never_instant`), let the one go first whose event releases the most
+    state (the last method a task's fold or a method's readers wait for: it is then
+    folded or forgotten, and merged, before other draws multiply the scenarios), and
+    among those the one that draws the fewest outcomes (a skip draws none)."""
+    tied = (step.cand == step.when[None]) & (step.nxt >= 0)
+    several = tied.sum(axis=0) > 1
+    if not several.any():
+        return
+    A, S = tied.shape
+    draws = np.where(step.skip, 1, size_of[np.maximum(step.nxt, 0)])
+    releases = np.zeros((A, S), dtype=np.int64)
+    for a in range(A):
+        for k in _distinct(step.nxt[a][tied[a] & several]):
+            if k < 0:
+                continue
+            got = np.zeros(S, dtype=np.int64)
+            for _, wait in mp.folds:
+                if k in wait:
+                    got += _all_processed(mp, ptr, [j for j in wait if j != k])
+            for j, rd in mp.readers.items():
+                if k in rd:
+                    got += _processed(mp, ptr, j) & _all_processed(mp, ptr, [r for r in rd if r != k])
+            releases[a] = np.where(step.nxt[a] == k, got, releases[a])
+    big = int(size_of.max(initial=1)) + 1
+    key = np.where(tied, ((len(mp.folds) + len(mp.readers) - releases) * big + draws) * A + np.arange(A)[:, None],
+                   np.iinfo(np.int64).max)
+    step.best = np.where(several, np.argmin(key, axis=0), step.best)
+
+
 def _processed(mp: _MergePlan, ptr: NDArray[np.int64], k: int) -> NDArray[np.bool_]:
     return ptr[mp.agent[k]] > mp.position[k]
 
@@ -1153,6 +1302,8 @@ def _fold(st: _MergedState, mp: _MergePlan, ptr: NDArray[np.int64]) -> None:
 def _canon(mp: _MergePlan, node: int, vals: list) -> list:
     """``vals`` (quality, start, finish, ran of ``node``) with what the QAFs above do
     not read reset: start and finish to 0, ran to quality > 0."""
+    if node in mp.outran:
+        return [np.zeros_like(vals[0]), np.zeros_like(vals[1]), np.zeros_like(vals[2]), np.zeros_like(vals[3])]
     vals = list(vals)
     if node not in mp.need_start:
         vals[1] = np.zeros_like(vals[1])

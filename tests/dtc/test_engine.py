@@ -104,3 +104,70 @@ def test_merged_gives_up_beyond_its_limit():
     r = propagate(p, plan, merge_limit=64)
     assert r["exact"] is False and r["quality"].expected() >= 0
     assert propagate(p, plan, merge_limit=10**6)["exact"] is True
+
+
+def _compare_with_enumeration(p, plan, ms) -> None:
+    full = engine.execute(p, plan, engine.enumerate_scenarios(p, ms, with_cost=False))
+    got = engine.execute_merged(p, plan, limit=10**6)
+    assert got is not None
+    for a, b in ((full.quality, got.quality), (full.duration, got.duration), (full.cost, got.cost)):
+        assert abs(full.mean(a) - got.mean(b)) <= 1e-9 * max(1.0, abs(full.mean(a)))
+    for k in ms:
+        i = full.index[k]
+        assert np.isclose(full.method_quality[i] @ full.weight, got.method_quality[k])
+        assert np.isclose(full.finish[i] @ full.weight, got.finish[k])
+
+
+def test_merged_equals_enumeration_on_order_sensitive_structures():
+    """The q_last and q_seq_* shortcuts of the merged evaluation (a child a sibling
+    always outlasts is forgotten, outcomes are merged on what is read of them,
+    simultaneous events are reordered) keep it exact. Plans: every method of a seeded
+    structure, each agent's in the order of their q_seq predecessors' count (ties at
+    random), so that the shortcuts fire often."""
+    qafs_mix = ("q_last", "q_seq_last", "q_seq_sum", "q_sum", "q_max", "q_last")
+    compared = outran = merged_support = 0
+    for seed in range(60):
+        rng = np.random.default_rng(1000 + seed)
+        s = random_structure(rng, int(rng.integers(4, 9)), n_agents=int(rng.integers(1, 4)), windows=seed % 2 == 0,
+                             qafs=qafs_mix)
+        p = compile_problem(s)
+        plan = tuple(tuple(sorted((k for k, m in enumerate(p.methods) if m.agent == a),
+                                  key=lambda k: (len(p.methods[k].after), rng.random())))
+                     for a in sorted({m.agent for m in p.methods}))
+        ms = sorted(k for seq in plan for k in seq)
+        if engine.joint_size(p, ms, with_cost=False) > 20_000 or engine.execute_merged(p, plan, limit=10**6) is None:
+            continue  # too large to enumerate, or a plan that waits forever
+        _compare_with_enumeration(p, plan, ms)
+        mp = engine._merge_plan(p, plan, engine._never_instant(p, ms))
+        outran += bool(mp.outran)
+        merged_support += any(mp.supports[k][0].size < engine._merged_support(p, k)[0].size for k in ms)
+        compared += 1
+    assert compared >= 40 and outran >= 15 and merged_support >= 15
+
+
+def _instant_structure():
+    """Two agents start at 0: ``a`` (duration 0 or 2) disables ``b``. Whether ``b``
+    sees ``a`` depends on which of the two simultaneous starts goes first."""
+    from taems.model import NLE, Agent, Method, Outcome, Task, TaskStructure
+
+    a = Method("a", agent="A0", supertasks=("T",), outcomes=(
+        Outcome(quality=Distribution.point(5.0), duration=Distribution([0.0, 2.0], [0.5, 0.5]),
+                cost=Distribution.point(1.0)),))
+    b = Method("b", agent="A1", supertasks=("T",), outcomes=(
+        Outcome(quality=Distribution.point(3.0), duration=Distribution.point(4.0), cost=Distribution.point(1.0)),))
+    return TaskStructure(forms=(Agent("A0"), Agent("A1"), Task("T", qaf="q_sum", subtasks=("a", "b"), is_group=True),
+                                a, b, NLE("disables", "n0", "a", "b")))
+
+
+def test_simultaneous_events_keep_their_order_when_a_method_can_be_instant(monkeypatch):
+    p = compile_problem(_instant_structure())
+    plan = ((p.method_index["a"],), (p.method_index["b"],))
+    ms = sorted(k for seq in plan for k in seq)
+    assert engine._never_instant(p, ms) is False
+    _compare_with_enumeration(p, plan, ms)  # E[Q] = 0.5 * 5 + 0.5 * (5 + 3)
+    full = engine.execute(p, plan, engine.enumerate_scenarios(p, ms, with_cost=False))
+    assert np.isclose(full.mean(full.quality), 6.5)
+    # were the order free here, b (one outcome) would go first and never be disabled
+    monkeypatch.setattr(engine, "_never_instant", lambda problem, methods: True)
+    wrong = engine.execute_merged(p, plan, limit=10**6)
+    assert not np.isclose(wrong.mean(wrong.quality), 6.5)

@@ -94,18 +94,28 @@ def test_montecarlo_agrees_sample():
     assert n_merged >= 1 and merged_bad == []
 
 
+def test_generated_15_is_evaluated_exactly_and_agrees():
+    # a q_last task over a q_seq_sum subtree with NLEs across three agents: the
+    # independence-based propagation read E[D] +3.4% here; the merged evaluation
+    # reaches it since simultaneous starts are reordered and a q_last child that a
+    # sibling always outlasts is forgotten (docs/perf/dtc-montecarlo.md)
+    seed, s, best = generated(1, first_seed=15)[0]
+    assert seed == 15
+    m = merged_evaluation(s, best, engine.FINAL_MERGE_LIMIT)
+    assert m is not None and m.peak <= engine.FINAL_MERGE_LIMIT
+    r = simulate(best, s, rng=np.random.default_rng(seed), runs=RUNS)
+    assert off_band((m.mean(m.quality), m.mean(m.duration), m.mean(m.cost)), r) == []
+    # the scheduler's own report (its final evaluation uses the same limit)
+    assert dict(best.details)["exact"]
+    assert disagreements(s, best, seed) == []
+
+
 @pytest.mark.slow
 def test_montecarlo_agrees_full():
     n_exact, exact_bad, n_merged, merged_bad, approx = check(60)
-    # every one but generated 15 (docs/perf/dtc-montecarlo.md) is evaluated exactly
-    assert n_exact + n_merged >= 59 and exact_bad == []
-    assert n_merged >= 5 and merged_bad == []
-    # the rest (docs/perf/dtc-montecarlo.md) are evaluated under independence; they
-    # must at least stay within 15% of the simulation
-    for seed, s, best in generated(60):
-        if seed in approx:
-            for name, analytic, mc, se in disagreements(s, best, seed):
-                assert abs(analytic - mc) <= 0.15 * abs(mc) + 4 * se, (seed, name, analytic, mc)
+    # every one is evaluated exactly (docs/perf/dtc-montecarlo.md)
+    assert n_exact + n_merged == 60 and approx == [] and exact_bad == []
+    assert n_merged >= 6 and merged_bad == []
 
 
 def test_simulate_is_deterministic_with_a_seed():
