@@ -86,11 +86,45 @@ def count_alternatives(structure) -> int:
     return visit(p.root_index)
 
 
+def rated_values(candidates, unbounded) -> list[float]:
+    """Goodness of each of ``candidates`` (schedules) rated inside the unbounded set
+    by their expected values, relative to that set's best (1.0 = as good)."""
+    from taems.dtc.criteria import rate
+
+    both = list(unbounded) + list(candidates)
+    g = rate(*(np.array([getattr(x, f"expected_{v}") for x in both]) for v in ("quality", "duration", "cost")))
+    best = g[: len(unbounded)].max()
+    return [float(x) / best for x in g[len(unbounded):]]
+
+
+def oracle_within(unbounded, k: int) -> float:
+    """The best any S of ``k`` can do: S = the true top ``k`` of the unbounded set
+    (exact evaluations, the unbounded rating); its own top (rated within S, as SPEC 7
+    rates) rated back inside the unbounded set, relative to that set's best."""
+    from taems.dtc.criteria import rate, sort_key
+
+    top = list(unbounded[:k])
+    g = rate(*(np.array([getattr(x, f"expected_{v}") for x in top]) for v in ("quality", "duration", "cost")))
+    first = min(range(len(top)), key=lambda i: sort_key(float(g[i]), top[i].expected_quality, top[i].expected_duration,
+                                                        top[i].expected_cost, tuple(sorted(top[i].methods))))
+    return rated_values([top[first]], unbounded)[0]
+
+
+#: Instances compared with unbounded DTC when they have at most this many root
+#: alternatives (unbounded costs about 2-5 ms CPU per root alternative); --quick: 2,000.
+COMPARE_LIMIT = 10_000
+
+
 def bench_random30(quick: bool) -> None:
+    from taems.dtc.problem import compile_problem
+    from taems.dtc.schedule import may_earn
+
     count = 30 if quick else 200
-    limit = 2000
+    limit = 2000 if quick else COMPARE_LIMIT
     print(f"## 30-method random structures ({count} seeded instances, benchmark_structure)")
-    wall, cpu, ratios, sizes, infeasible, missing = [], [], [], [], 0, 0
+    wall, cpu, sizes, infeasible, proven = [], [], [], 0, 0
+    ratios, oracle, holds, missing = [], [], [], 0
+    ref_cpu = 0.0
     for seed in range(count):
         s = benchmark_structure(np.random.default_rng(30_000 + seed), 30)
         t, c = time.perf_counter(), time.process_time()
@@ -103,9 +137,16 @@ def bench_random30(quick: bool) -> None:
         cpu.append((time.process_time() - c) * 1000)
         n_alt = count_alternatives(s)
         sizes.append(n_alt)
+        if focused is None:
+            p = compile_problem(s)
+            proven += not may_earn(p, range(len(p.methods)))
         if focused is None or n_alt > limit:
             continue
+        c = time.process_time()
         unbounded = schedule(s, alternatives=None, node_cap=None)
+        ref_cpu += time.process_time() - c
+        oracle.append(oracle_within(unbounded, 10))
+        holds.append(max(rated_values(focused, unbounded)))
         r = rated_within(focused[0], unbounded)
         if r is None:
             missing += 1
@@ -113,17 +154,25 @@ def bench_random30(quick: bool) -> None:
         ratios.append((r, seed))
     wall.sort()
     cpu.sort()
-    within = sum(r >= 0.99 - 1e-12 for r, _ in ratios)
+    ok = 0.99 - 1e-12
+    within = sum(r >= ok for r, _ in ratios)
     print(f"- time, default focusing: median {statistics.median(cpu):.1f} ms CPU ({statistics.median(wall):.1f} ms"
           f" wall), p95 {cpu[int(0.95 * len(cpu))]:.1f} ms CPU, worst {cpu[-1]:.1f} ms CPU")
     sizes.sort()
+    print(f"- no schedule under default focusing: {infeasible} ({proven} proven: not even the relaxation of"
+          f" schedule.may_earn lets the root earn with every method)")
     print(f"- unbounded root alternatives: median {sizes[len(sizes) // 2]}, {sum(x > limit for x in sizes)}"
-          f" of {count} above {limit} (skipped: the unbounded reference orders every one)")
+          f" of {count} above {limit} (not compared: the unbounded reference orders every one;"
+          f" {ref_cpu:.0f} s CPU for those compared)")
     print(f"- goodness within 1% of unbounded DTC: {within}/{len(ratios)} compared"
-          f" ({missing} whose plan the unbounded set lacks, {infeasible} with no schedule found)")
+          f" ({missing} whose plan the unbounded set lacks)")
     if ratios:
         worst = sorted(ratios)[:3]
         print("- worst ratios: " + ", ".join(f"{r:.4f} (seed {sd})" for r, sd in worst))
+    print(f"- the best any S of 10 can do (S = the unbounded set's true top 10, its own top rated back):"
+          f" {sum(r >= ok for r in oracle)}/{len(oracle)} within 1%")
+    print(f"- S holds a plan within 1% of the unbounded top (rated in the unbounded set):"
+          f" {sum(r >= ok for r in holds)}/{len(holds)}")
 
 
 def bench_big(quick: bool) -> None:

@@ -28,6 +28,7 @@ from numpy.typing import NDArray
 from taems.dtc.criteria import rate
 from taems.dtc.problem import Problem
 from taems.dtc.types import CriteriaOptions
+from taems.model import nle as nles
 from taems.model import qaf as qafs
 
 __all__ = ["AlternativeSet", "generate", "method_estimates", "members", "estimate", "enabled_closure"]
@@ -112,17 +113,17 @@ def enabled_closure(problem: Problem, methods: set[int]) -> set[int]:
 def estimate(problem: Problem, methods: set[int]) -> tuple[float, NDArray[np.float64], float]:
     """Order-free estimates of a method set: expected quality by the QAFs on expected
     values (methods that cannot be enabled from inside the set count 0), per-agent
-    duration sums, total cost."""
+    duration sums, total cost. A facilitates from inside the set is taken as felt
+    (the ordering runs facilitators first where it can), at the source's estimated
+    quality ratio and the powers' means; a hinders is taken as avoided (hindered
+    methods first)."""
     keep = enabled_closure(problem, methods)
     A = len(problem.agent_names)
     dv = np.zeros(A)
     cost = 0.0
     qm: dict[int, float] = {}
     for k in keep:
-        q, d, c = method_estimates(problem, k)
-        qm[k] = q
-        dv[problem.methods[k].agent] += d
-        cost += c
+        qm[k], _, _ = method_estimates(problem, k)
     memo: dict[int, float] = {}
 
     def visit(n: int) -> float:
@@ -140,6 +141,25 @@ def estimate(problem: Problem, methods: set[int]) -> tuple[float, NDArray[np.flo
         memo[n] = v
         return v
 
+    boosted = dict(qm)
+    for k in keep:
+        m = problem.methods[k]
+        q, d, c = qm[k], m.est + m.expected_duration, m.expected_cost
+        for e in m.effects:
+            if e.kind != "facilitates" or not (set(problem.under[e.source]) & keep) - {k}:
+                continue
+            # the source's estimate before any facilitation (no cycles)
+            top = problem.max_quality[e.source]
+            r = min(1.0, visit(e.source) / top) if top > 0 else 0.0
+            fq, fd, fc = nles.factors("facilitates", ratio=r, quality_power=e.quality_power.expected(),
+                                      duration_power=e.duration_power.expected(), cost_power=e.cost_power.expected())
+            q, d, c = q * fq, m.est + (d - m.est) * fd, c * fc
+        boosted[k] = q
+        dv[m.agent] += d
+        cost += c
+    if boosted != qm:
+        qm.update(boosted)
+        memo.clear()
     return visit(problem.root_index), dv, cost
 
 
