@@ -14,8 +14,10 @@ Sections:
   the family's settings and ``points=1``, seeds 30,000 + i): the reference is the exact
   optimum (proven, or a bound where the solver stopped);
 - ``family``: the benchmark family itself (``benchmark_structure``, two-point outcomes):
-  the model on expected values proposes a plan, the engine evaluates it exactly on the
-  real distributions; a heuristic reference, not an optimum.
+  the model proposes plans (``proposer="best"``: on expected values, on every duration
+  at its largest value, and on 8 sampled scenarios), the engine evaluates each exactly
+  on the real distributions and the best is kept; a heuristic reference, not an
+  optimum.
 
 Both also compare with DTC with unbounded alternatives where the root has at most
 2,000 of them (as benchmarks/dtc.py does). Times are CPU (``time.process_time``).
@@ -45,6 +47,8 @@ from tests.dtc.gen import benchmark_structure, random_structure  # noqa: E402
 
 FAMILY_QAFS = ("q_min", "q_max", "q_sum", "q_exactly_one")
 UNBOUNDED_LIMIT = 2000
+#: Sampled scenarios the family's proposer also solves (besides means and largest durations).
+SAMPLES = 8
 
 
 def deterministic_structure(seed: int, n_methods: int = 30):
@@ -77,7 +81,11 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
             continue
         cpu_dtc.append(time.process_time() - c)
         top = rated[0]
-        ref = optimum(s, normalisers=normalisers_of(rated), time_limit=time_limit, proposer="best" if means else None)
+        if means:
+            ref = optimum(s, normalisers=normalisers_of(rated), time_limit=time_limit, proposer="best",
+                          samples=SAMPLES, rng=np.random.default_rng(seed))
+        else:
+            ref = optimum(s, normalisers=normalisers_of(rated), time_limit=time_limit)
         cpu_ref.append(ref.cpu_seconds)
         ratio = top.goodness / ref.goodness
         ratios.append((ratio, seed))

@@ -48,7 +48,8 @@ start forced to its earliest time (``strict``).
 
 With ``proposer`` set any structure with these QAFs is accepted: each distribution
 is replaced by its mean (``"mean"``; ``"safe"`` takes every duration at its largest
-value, so that deadlines hold in every outcome; ``"best"`` tries both) and the model
+value, so that deadlines hold in every outcome; ``"best"`` tries both, and as many
+sampled scenarios as asked) and the model
 proposes a plan, which the engine then evaluates exactly on the real distributions.
 That is a heuristic reference, not an optimum.
 
@@ -142,8 +143,8 @@ class Optimum:
     strict : bool
         Whether the model with earliest starts enforced had to be solved.
     proposer : str or None
-        None for the exact model; else how the plan was proposed (``"mean"`` or
-        ``"safe"``): a heuristic reference, not an optimum.
+        None for the exact model; else how the plan was proposed (``"mean"``,
+        ``"safe"`` or ``"sample"``): a heuristic reference, not an optimum.
     expected_quality, expected_duration, expected_cost : float
         The engine's evaluation of the plan on the structure's real distributions.
     evaluation_exact : bool
@@ -378,6 +379,15 @@ def _point(d: Any, means: bool, what: str) -> float:
     return float(d.values[0])
 
 
+def _sampled_data(problem: Problem, rng: np.random.Generator) -> list[_MethodData]:
+    """One scenario: each method's outcome, quality, duration and cost drawn from ``rng``."""
+    out = []
+    for m in problem.methods:
+        j = int(rng.choice(len(m.densities), p=np.array(m.densities) / sum(m.densities)))
+        out.append(_MethodData(*(float(d[j].sample(rng)) for d in (m.quality, m.duration, m.cost))))
+    return out
+
+
 def _method_data(problem: Problem, proposer: str | None) -> list[_MethodData]:
     out = []
     for m in problem.methods:
@@ -402,11 +412,12 @@ def _values(xs: set[float]) -> set[float]:
 class _Builder:
     """The MIP of one problem (see the module docstring)."""
 
-    def __init__(self, problem: Problem, proposer: str | None, strict: bool) -> None:
+    def __init__(self, problem: Problem, proposer: str | None, strict: bool,
+                 data: list[_MethodData] | None = None) -> None:
         self.p = p = problem
         self.means = means = proposer is not None
         self.strict = strict
-        self.data = _method_data(p, proposer)
+        self.data = _method_data(p, proposer) if data is None else data
         for n, q in enumerate(p.qaf):
             if q and q not in SUPPORTED_QAFS:
                 raise ReferenceUnsupported(f"task {p.labels[n]!r} has QAF {q}, which the model does not express")
@@ -433,26 +444,20 @@ class _Builder:
         self.usable = [self.data[k].quality > 0 and not any(g.kind == "enables" and g.source < 0 for g in m.gates)
                        for k, m in enumerate(p.methods)]
         for k, m in enumerate(p.methods):  # or cannot make its deadline however facilitated
-            if m.est + self.data[k].duration * self._min_factor(k, 1) > m.deadline + _TOL:
+            if m.est + self.data[k].duration * self._max_factor(k, 1, min) > m.deadline + _TOL:
                 self.usable[k] = False
         self._final_values: dict[tuple[int, frozenset[int]], set[float]] = {}
         self.m = _Model()
         self.horizon = self._horizon()
 
     # -- bounds ----------------------------------------------------------------------------
-    def _max_factor(self, k: int, which: int) -> float:
-        """Largest factor the effects on ``k`` can multiply quality (0), duration (1) or cost (2) by."""
+    def _max_factor(self, k: int, which: int, bound: Any = max) -> float:
+        """Largest (``bound=min``: smallest) factor the effects on ``k`` can multiply its
+        quality (``which`` 0), duration (1) or cost (2) by."""
         f = 1.0
         for e, _, pq, pd, pc in self.effects[k]:
-            up = nles.factors(e.kind, ratio=1.0, quality_power=pq, duration_power=pd, cost_power=pc)[which]
-            f *= max(1.0, up)
-        return f
-
-    def _min_factor(self, k: int, which: int) -> float:
-        f = 1.0
-        for e, _, pq, pd, pc in self.effects[k]:
-            down = nles.factors(e.kind, ratio=1.0, quality_power=pq, duration_power=pd, cost_power=pc)[which]
-            f *= min(1.0, down)
+            full = nles.factors(e.kind, ratio=1.0, quality_power=pq, duration_power=pd, cost_power=pc)[which]
+            f *= bound(1.0, full)
         return f
 
     def _horizon(self) -> float:
@@ -885,6 +890,8 @@ def optimum(
     criteria: Any = None,
     time_limit: float | None = 60.0,
     proposer: str | None = None,
+    samples: int = 0,
+    rng: np.random.Generator | None = None,
     agent: str | None = None,
     root: str | None = None,
 ) -> Optimum:
@@ -908,7 +915,13 @@ def optimum(
         None: the exact model (deterministic structures). Otherwise the model works on
         expected values (``"safe"``: durations at their largest value) and proposes a
         plan, evaluated by the engine on the real distributions; ``"best"`` keeps the
-        better of the two proposals.
+        best of those two and of ``samples`` more.
+    samples : int
+        With ``proposer="best"``: also propose from this many scenarios drawn from
+        ``rng`` (each method's outcome, quality, duration and cost sampled; the exact
+        model solved on that scenario).
+    rng : numpy.random.Generator, optional
+        Required when ``samples`` > 0.
     agent, root : optional
         As for :func:`taems.dtc.schedule`.
 
@@ -930,19 +943,23 @@ def optimum(
     options = resolve_criteria(criteria, structure)
     weights = _weights(options)
     problem = compile_problem(structure, agent=agent, root=root)
+    if samples and (proposer != "best" or rng is None):
+        raise ValueError("samples need proposer='best' and an rng")
     if proposer == "best":
         got = [_optimum(problem, normalisers, weights, time_limit, p) for p in ("mean", "safe")]
-        best = max(got, key=lambda o: o.goodness)  # ties: the mean proposal
+        got += [_optimum(problem, normalisers, weights, time_limit, "sample", _sampled_data(problem, rng))
+                for _ in range(samples)]  # type: ignore[arg-type]
+        best = max(got, key=lambda o: o.goodness)  # ties: the first (mean, then safe, then samples)
     else:
         best = _optimum(problem, normalisers, weights, time_limit, proposer)
     return replace(best, cpu_seconds=time.process_time() - started)
 
 
 def _optimum(problem: Problem, normalisers: tuple[float, float, float], weights: tuple[float, float, float],
-             time_limit: float | None, proposer: str | None) -> Optimum:
+             time_limit: float | None, proposer: str | None, data: list[_MethodData] | None = None) -> Optimum:
     result = None
     for strict in (False, True):
-        builder = _Builder(problem, proposer, strict)
+        builder = _Builder(problem, proposer, strict, data)
         objective = builder.build(normalisers, weights)
         solved = _solve(builder.m, objective, time_limit)
         if solved.x is None:

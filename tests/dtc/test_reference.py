@@ -193,10 +193,12 @@ def test_proposer_on_the_family():
         except NoFeasibleSchedule:
             continue
     nz = reference.normalisers_of(rated)
-    a = reference.optimum(s, normalisers=nz, proposer="best", time_limit=None)
-    b = reference.optimum(s, normalisers=nz, proposer="best", time_limit=None)
+    plain = reference.optimum(s, normalisers=nz, proposer="best", time_limit=None)
+    a, b = (reference.optimum(s, normalisers=nz, proposer="best", samples=3, rng=np.random.default_rng(5),
+                              time_limit=None) for _ in range(2))
     assert (a.sequences, a.goodness) == (b.sequences, b.goodness)
-    assert a.proposer in ("mean", "safe") and not a.optimal
+    assert a.goodness >= plain.goodness  # the same two proposals and three more
+    assert a.proposer in ("mean", "safe", "sample") and not a.optimal
     problem = compile_problem(s)
     index = problem.method_index
     plan = tuple(tuple(index[x] for x in seq) for seq in a.sequences)
