@@ -41,7 +41,9 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 from dtc import count_alternatives, rated_within  # noqa: E402
 
 from taems.dtc import schedule  # noqa: E402
-from taems.dtc.reference import normalisers_of, optimum  # noqa: E402
+from taems.dtc.problem import compile_problem  # noqa: E402
+from taems.dtc.reference import fixed_goodness, normalisers_of, optimum  # noqa: E402
+from taems.dtc.schedule import order  # noqa: E402
 from taems.errors import NoFeasibleSchedule  # noqa: E402
 from tests.dtc.gen import benchmark_structure, random_structure  # noqa: E402
 
@@ -61,12 +63,24 @@ def family_structure(seed: int, n_methods: int = 30):
     return benchmark_structure(np.random.default_rng(30_000 + seed), n_methods)
 
 
+def ordered_as_well(structure, ref, normalisers) -> bool:
+    """Whether the scheduler, handed the reference's method set, orders it within 1%
+    of the reference (``schedule.order``, then rated with the same normalisers)."""
+    problem = compile_problem(structure)
+    index = problem.method_index
+    methods = tuple(sorted(index[m] for seq in ref.sequences for m in seq))
+    ev, _ = order(problem, methods)
+    got = fixed_goodness(ev.expected_quality, ev.expected_duration, ev.expected_cost, normalisers)
+    return got >= 0.99 * ref.goodness - 1e-12
+
+
 def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: bool, show: int = 0) -> None:
     kind = "proposer on expected values" if means else "exact optimum"
     print(f"## {name}: {count} instances, reference = {kind}, time limit {time_limit:g} s per solve")
     ratios, cpu_dtc, cpu_ref, unproven, not_reproduced, strict, above = [], [], [], [], [], 0, []
     no_schedule, model_earns, inexact, unb = [], [], 0, []
     plans: dict = {}
+    losses: list[bool] = []
     for seed in range(count):
         s = make(seed)
         c = time.process_time()
@@ -98,6 +112,8 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
         inexact += not ref.evaluation_exact
         if ratio > 1 + 1e-9:
             above.append((ratio, seed))
+        if ratio < 0.99 - 1e-12:
+            losses.append(ordered_as_well(s, ref, normalisers_of(rated)))
         if unbounded and count_alternatives(s) <= UNBOUNDED_LIMIT:
             r = rated_within(top, schedule(s, alternatives=None, node_cap=None))
             if r is not None:
@@ -117,6 +133,10 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
         print(f"  - seed {sd}: top E[Q] {top.expected_quality:.3g} E[D] {top.expected_duration:.3g} E[C]"
               f" {top.expected_cost:.3g} {top.sequences}; reference E[Q] {ref.expected_quality:.3g} E[D]"
               f" {ref.expected_duration:.3g} E[C] {ref.expected_cost:.3g} {ref.sequences}")
+    if losses:
+        print(f"- of the {len(losses)} more than 1% below: the scheduler's own ordering of the reference's method"
+              f" set comes within 1% of the reference on {sum(losses)} (so its focusing never kept that set),"
+              f" falls short on {len(losses) - sum(losses)} (its ordering or pruning of the set loses too)")
     if above:
         print(f"- the focused top beats the reference on {len(above)}: "
               + ", ".join(f"{r:.4f} (seed {sd})" for r, sd in sorted(above, reverse=True)[:5]))
