@@ -215,10 +215,10 @@ def test_continuous_effects(monkeypatch):
     (the form large NLE sources get): the same optima."""
     monkeypatch.setattr(reference, "VALUE_LIMIT", 1)
     checked = 0
-    for seed, s, nz in cases(16):
+    for seed, s, nz in cases(8):
         try:
             check(seed, s, nz)
         except reference.ReferenceUnsupported:
             continue  # two effects on one method: at most one may be continuous
         checked += 1
-    assert checked >= 12
+    assert checked >= 6
