@@ -502,7 +502,7 @@ class ModeledAgent:
             self._cluster = clustering.areas(clustering.cluster_of(self.id))
         return self._cluster
 
-    def follow_target(self, kinds: Sequence[str], within: int = 0, starts: bool = False) -> EntityId | None:
+    def follow_target(self, kinds: Sequence[str], within: int = 0) -> EntityId | None:
         """The area where the teammate of ``kinds`` seen most recently was last seen,
         or None when one is within half the voice range now (or none is known, or,
         with ``within`` > 0, none was seen in the last ``within`` cycles): where to
@@ -515,9 +515,7 @@ class ModeledAgent:
                 continue
             if view.id in self.memory.missing:
                 continue
-            # with ``starts``, a teammate never seen counts as seen at its start
-            # position at time 0 (RCRS tells every agent where the others start)
-            seen = self.memory.last_seen.get(view.id, 0 if starts else None)
+            seen = self.memory.last_seen.get(view.id)
             if seen is None or (within > 0 and self.time - seen > within):
                 continue
             if seen == self.time and math.hypot(view.x - self.point[0], view.y - self.point[1]) <= self.voice_range_mm / 2:

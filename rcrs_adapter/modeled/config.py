@@ -71,29 +71,28 @@ class ModeledConfig:
     #: the movement rule, so a plain one drops out once a lane is open and the PF
     #: carries on: "blockades between the agent and its target are cleared on the
     #: way" says a passable road is what a PF needs from them).
-    own_road: str = "all"
+    own_road: str = "lane"
     #: ``modeled.pf.lane_margin_mm``: with ``own_road = lane``, a road counts as
     #: passable only for a body this much wider (each side) than an agent's.
-    lane_margin_mm: float = 0.0
+    lane_margin_mm: float = 1500.0
     #: ``modeled.pf.idle_order``: with ``idle = follow``, the places a PF with no
     #: candidate walks to, first that applies wins: ``refuge`` (the roads at the
     #: refuges' doors it has not stood on), ``civilian`` (the roads beside buildings
     #: of known buried civilians it has not stood on since it learnt of them),
+    #: ``door`` (the road at the door of a building it has not looked into where it
+    #: has seen debris: a collapsed building's debris fills its door road),
     #: ``teammate`` (the AT or FB seen most recently, until within half the voice
     #: range, so it hears their requests; ``fire`` or ``ambulance``: that kind
     #: only), then the nearest road never seen.
-    idle_order: tuple[str, ...] = ("refuge", "civilian", "teammate")
+    idle_order: tuple[str, ...] = ("refuge", "civilian", "door", "teammate")
     #: ``modeled.pf.follow_cycles``: the PF follows only teammates seen in the last
     #: this many cycles (0: however long ago, at the place it last saw them).
     follow_cycles: int = 0
-    #: ``modeled.pf.patrol_cycles``: a PF with nothing else to do and every road
-    #: seen walks to the nearest road it has not stood on in this many cycles
-    #: (0: it rests).
-    patrol_cycles: int = 0
     #: ``modeled.pf.door_near_fire``: the ``door`` step takes the door nearest to
-    #: where a Fire Brigade was last seen (or started), not the one nearest the PF:
-    #: the FB digs the buried civilians nearest to it first.
-    door_near_fire: bool = False
+    #: where a Fire Brigade was last known to be (seen, heard from, or where it
+    #: started), not the one nearest the PF: the FB digs the buried civilians
+    #: nearest to it first.
+    door_near_fire: bool = True
 
     # --- every modeled agent ---------------------------------------------------------
     #: ``modeled.stuck_cycles``: a moving agent whose position has not changed for
@@ -128,7 +127,7 @@ class ModeledConfig:
     #: in the last ``give_up_cycles`` cycles (an FB is digging one of them, and its
     #: "rescued" message reaches only 30 m); once it has looked at all, it waits at
     #: the nearest.
-    at_seek_fire: bool = False
+    at_seek_fire: bool = True
     #: ``modeled.fb.choice``: which known buried civilian an FB digs next:
     #: ``nearest`` (the nearest whose way in looks open), ``saveable`` (the same
     #: among those it expects to be alive when dug out and carried to a refuge) or
@@ -171,7 +170,7 @@ class ModeledConfig:
             raise ValueError(f"modeled.pf.idle must be follow, explore or rest, not {self.idle!r}")
         if len(self.weights) != 3:
             raise ValueError("modeled.pf.weights needs three numbers: quality,duration,cost")
-        unknown = set(self.idle_order) - {"refuge", "civilian", "door", "teammate", "start", "fire", "ambulance"}
+        unknown = set(self.idle_order) - {"refuge", "civilian", "door", "teammate", "fire", "ambulance"}
         if unknown:
             raise ValueError(f"modeled.pf.idle_order: unknown step(s) {', '.join(sorted(unknown))}")
         if self.own_road not in ("all", "lane"):
@@ -198,7 +197,6 @@ _KEY_OF_FIELD = {
     "lane_margin_mm": "pf.lane_margin_mm",
     "idle_order": "pf.idle_order",
     "follow_cycles": "pf.follow_cycles",
-    "patrol_cycles": "pf.patrol_cycles",
     "door_near_fire": "pf.door_near_fire",
     "stuck_cycles": "stuck_cycles",
     "give_up_after": "give_up_after",

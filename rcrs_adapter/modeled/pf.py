@@ -18,8 +18,12 @@ Every cycle the PF
    toward it, clearing on the way whatever of its own perception blocks the route
    (the low-level targets: ``ClearArea`` toward the next waypoint by default).
 
-With no candidate it explores: first the roads around buildings holding known
-buried civilians, then the nearest road it has not seen.
+With no candidate it walks (``modeled.pf.idle_order``) to the refuges' doors, the
+roads beside buildings holding known buried civilians, the debris-filled doors of
+buildings it has not looked into (nearest the Fire Brigade first), its teammates,
+then the nearest road it has not seen. On its own road (``modeled.pf.own_road =
+lane``) a blockade counts only while the road looks impassable or when it is near
+trapped humans.
 """
 
 from __future__ import annotations
@@ -61,12 +65,16 @@ class PoliceForce(ModeledAgent):
         self._learnt: dict[EntityId, int] = {}
         #: the blockade the last ClearArea cut toward, with its repair cost then
         self._last_lane: dict[EntityId, int] = {}
+        #: (cycle, where the PF stood) when it last heard a Fire Brigade
+        self._fire_heard: tuple[int, EntityId] | None = None
 
     # -- what was heard ----------------------------------------------------------------
     def consume(self, heard: Sequence[tuple[EntityId, protocol.Message]]) -> None:
         super().consume(heard)
         self._heard_now = set()
         for sender, message in heard:
+            if self.static_map.agents.get(sender) == "fire":
+                self._fire_heard = (self.time, self.position)  # it is within voice range
             if isinstance(message, protocol.BlockadeMessage):
                 if self.memory.hear_blockade(message.id, message.position, message.x, message.y, message.repair_cost):
                     self._heard_now.add(message.id)
@@ -249,7 +257,6 @@ class PoliceForce(ModeledAgent):
             steps = {"refuge": self._refuge_target, "civilian": self._civilian_target,
                      "door": self._door_target,
                      "teammate": lambda: self.follow_target(("fire", "ambulance"), self.config.follow_cycles),
-                     "start": lambda: self.follow_target(("fire", "ambulance"), self.config.follow_cycles, starts=True),
                      "fire": lambda: self.follow_target(("fire",), self.config.follow_cycles),
                      "ambulance": lambda: self.follow_target(("ambulance",), self.config.follow_cycles)}
             for step in self.config.idle_order:
@@ -318,8 +325,9 @@ class PoliceForce(ModeledAgent):
         return min(reachable, key=lambda r: (from_fb[r], mine[r], r), default=None)
 
     def _fire_anchor(self) -> EntityId | None:
-        """Where the FB the PF knows of was last seen, or where it started (RCRS
-        tells every agent where the others start): the most recent one."""
+        """Where an FB was last known to be: seen there, heard from there (it was
+        within voice range of the PF), or where it started (RCRS tells every agent
+        where the others start); the most recent of these."""
         best = None
         for view in self.memory.humans.values():
             if view.kind != "fire" or view.position not in self.static_map.areas:
@@ -327,6 +335,8 @@ class PoliceForce(ModeledAgent):
             key = (-self.memory.last_seen.get(view.id, 0), view.id)
             if best is None or key < best[0]:
                 best = (key, view.position)
+        if self._fire_heard is not None and (best is None or self._fire_heard[0] > -best[0][0]):
+            return self._fire_heard[1]
         return None if best is None else best[1]
 
     def _explore_target(self) -> EntityId | None:
@@ -336,12 +346,4 @@ class PoliceForce(ModeledAgent):
             if a.kind in ("road", "hydrant") and a.id not in seen and a.id not in self.memory.visited
             and not self.unreachable(a.id)
         ]
-        if not roads and self.config.patrol_cycles > 0:
-            # every road seen: walk again the roads not stood on lately (teammates
-            # and debris move on; resting in a corner hears and sees nobody)
-            since = self.time - self.config.patrol_cycles
-            roads = [
-                a.id for a in self.static_map.areas.values()
-                if a.kind in ("road", "hydrant") and self._stood_on.get(a.id, -1) < since and not self.unreachable(a.id)
-            ]
         return self.router.nearest(self.position, roads)

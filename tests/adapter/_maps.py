@@ -42,6 +42,16 @@ def chain_map(agents: dict[int, str] | None = None) -> StaticMap:
     return StaticMap(areas, agents or {100: "police", 101: "ambulance", 102: "fire"}, {"clear.repair.rate": "15"})
 
 
+def two_door_map() -> StaticMap:
+    """:func:`chain_map` plus building 11 south of road 1 (its door on road 1)."""
+    base = chain_map()
+    areas = dict(base.areas)
+    r1 = areas[1]
+    areas[1] = StaticArea(1, "road", r1.x, r1.y, rect(0, 0, 20000, 8000, {"s": 11, "e": 2}), (2, 11))
+    areas[11] = StaticArea(11, "building", 10000, -6000, rect(0, -12000, 20000, 0, {"n": 1}), (1,))
+    return StaticMap(areas, base.agents, base.config)
+
+
 def square(cx: float, cy: float, half: float) -> tuple[float, ...]:
     return (cx - half, cy - half, cx + half, cy - half, cx + half, cy + half, cx - half, cy + half)
 

@@ -7,7 +7,7 @@ from rcrs_adapter.modeled import factory, protocol
 from rcrs_adapter.modeled.at import AmbulanceTeam
 from rcrs_adapter.modeled.fb import FireBrigade
 from rcrs_adapter.modeled.pf import PoliceForce
-from rcrs_adapter.sim.api import BlockadeView, Clear, HumanView, Load, Move, Rescue, Speak, Unload
+from rcrs_adapter.sim.api import BlockadeView, Clear, HumanView, Load, Move, Rescue, Rest, Speak, Unload
 
 from tests.adapter._maps import blockade, chain_map, heard, me, obs, road_view
 
@@ -29,7 +29,7 @@ def test_factory_builds_each_kind():
 
 
 def test_three_sources():
-    pf = PoliceForce(100, SMAP, 0)
+    pf = PoliceForce(100, ALL_OWN, 0)
     own = blockade(500, 1, 15000, 4000, cost=20)
     far = protocol.encode(protocol.BlockadeMessage(501, 3, 50000, 4000, 45))
     pf.act(obs(3, me(100, "police", 1, 5000, 4000), road_view(1, own), own, heard=[heard(101, far)]))
@@ -72,7 +72,7 @@ def test_both_factors_give_six():
 
 
 def test_clears_target_in_range_moves_toward_one_out_of_range():
-    pf = PoliceForce(100, SMAP, 0)
+    pf = PoliceForce(100, ALL_OWN, 0)
     near = blockade(700, 1, 8000, 4000)
     cmds = pf.act(obs(3, me(100, "police", 1, 4000, 4000), road_view(1, near), near))
     assert cmds[0] == Clear(700)
@@ -143,14 +143,19 @@ def _with(smap, **config):
     return StaticMap(smap.areas, smap.agents, {**smap.config, **config})
 
 
+#: every blockade on the PF's road a candidate (the paper's third source as such; the
+#: default ``lane`` keeps only those that close the road or are near trapped humans)
+ALL_OWN = _with(SMAP, **{"modeled.pf.own_road": "all"})
+
+
 def test_own_road_lane_keeps_only_blockades_that_close_the_road():
     small = blockade(700, 2, 30000, 1000, half=900)  # a corner: the road stays passable
     for mode, expected in (("all", {700}), ("lane", set())):
-        pf = PoliceForce(100, _with(SMAP, **{"modeled.pf.own_road": mode}), 0)
+        pf = PoliceForce(100, _with(SMAP, **{"modeled.pf.own_road": mode, "modeled.pf.lane_margin_mm": "0"}), 0)
         pf.act(obs(3, me(100, "police", 2, 25000, 4000), road_view(2, small), small))
         assert set(cands_by_id(pf)) == expected, mode
     wall = BlockadeView(701, 2, 32000, 4000, (31000, -10, 33000, -10, 33000, 8010, 31000, 8010), 40)
-    pf = PoliceForce(100, _with(SMAP, **{"modeled.pf.own_road": "lane"}), 0)
+    pf = PoliceForce(100, _with(SMAP, **{"modeled.pf.own_road": "lane", "modeled.pf.lane_margin_mm": "0"}), 0)
     pf.act(obs(3, me(100, "police", 2, 25000, 4000), road_view(2, small, wall), small, wall))
     assert set(cands_by_id(pf)) == {700, 701}  # closed: every blockade on it counts again
     # the same corner blockade leaves no way for a body 3 m wider each side: it counts
@@ -178,7 +183,7 @@ def test_pf_idle_order_is_a_config_key():
 
     from rcrs_adapter.modeled.config import ModeledConfig
 
-    assert ModeledConfig().idle_order == ("refuge", "civilian", "teammate")
+    assert ModeledConfig().idle_order == ("refuge", "civilian", "door", "teammate")
     assert ModeledConfig.from_mapping({"modeled.pf.idle_order": "teammate,refuge"}).idle_order == ("teammate", "refuge")
     with pytest.raises(ValueError, match="idle_order"):
         ModeledConfig.from_mapping({"modeled.pf.idle_order": "refuge,nap"})
@@ -193,3 +198,57 @@ def test_pf_follows_only_teammates_seen_lately_with_follow_cycles():
         pf.act(obs(20, me(100, "police", 1, 5000, 4000)))
         targets[cycles] = pf.follow_target(("fire",), pf.config.follow_cycles)
     assert targets == {0: 4, 5: None}
+
+
+def test_door_step_walks_to_debris_at_the_door_of_a_building_not_looked_into():
+    idle = {"modeled.pf.idle_order": "door", "modeled.pf.door_near_fire": "false"}
+    at_door = blockade(710, 2, 30000, 6000)  # on road 2, building 10's door
+    pf = PoliceForce(100, _with(SMAP, **idle), 0)
+    cmds = pf.act(obs(3, me(100, "police", 4, 70000, 4000), road_view(2, at_door), at_door))
+    assert pf.candidates() == []  # not on its road, not requested
+    assert isinstance(cmds[0], Move) and cmds[0].path == (4, 3, 2)
+    # no debris at the door: nothing to do there (the PF explores instead)
+    pf = PoliceForce(100, _with(SMAP, **idle), 0)
+    pf.act(obs(3, me(100, "police", 4, 70000, 4000), road_view(2)))
+    assert pf._door_target() is None
+    # once it has looked in through the door (within 8 m of it) the building is done
+    pf = PoliceForce(100, _with(SMAP, **idle), 0)
+    pf.act(obs(3, me(100, "police", 2, 30000, 3000), road_view(2, at_door), at_door))
+    assert pf.searched(10) and pf._door_target() is None
+
+
+def test_door_near_fire_takes_the_door_nearest_the_fire_brigade():
+    from tests.adapter._maps import two_door_map
+
+    smap = two_door_map()
+    d10, d11 = blockade(710, 2, 30000, 6000), blockade(711, 1, 10000, 1500)
+    fb_view = HumanView(102, "fire", 1, 5000, 4000, 10000, 0, 0)
+    chosen = {}
+    for near_fire in ("false", "true"):
+        pf = PoliceForce(100, _with(smap, **{"modeled.pf.door_near_fire": near_fire}), 0)
+        pf.act(obs(3, me(100, "police", 3, 50000, 4000), road_view(1, d11), road_view(2, d10), d10, d11, fb_view))
+        chosen[near_fire] = pf._door_target()
+    assert chosen == {"false": 2, "true": 1}
+    # heard later from road 3 (so within voice range of it): that is where the FB is now
+    msg = protocol.encode(protocol.CivilianMessage(900, 10, 30000, 14000, 8000, 50, 30))
+    pf.act(obs(9, me(100, "police", 3, 50000, 4000), heard=[heard(102, msg)]))
+    assert pf._fire_anchor() == 3 and pf._door_target() == 2
+
+
+def test_ambulance_seek_fire_moves_on_from_a_buried_civilian_nobody_digs():
+    from tests.adapter._maps import two_door_map
+
+    smap = two_door_map()
+    here = HumanView(900, "civilian", 10, 30000, 14000, 8000, 50, 30)
+    there = HumanView(901, "civilian", 11, 10000, -6000, 8000, 50, 30)
+    first = {}
+    for seek in ("false", "true"):
+        at = AmbulanceTeam(101, _with(smap, **{"modeled.at.seek_fire": seek}), 0)
+        at.act(obs(3, me(101, "ambulance", 1, 10000, 1000), there))
+        first[seek] = at.act(obs(4, me(101, "ambulance", 10, 30000, 12000), here))[0]
+    assert first["false"] == Rest()  # waits beside the nearest buried civilian
+    assert isinstance(first["true"], Move) and first["true"].path[-1] == 11  # no FB here: the next one
+    # with an FB digging in sight, it stays
+    at = AmbulanceTeam(101, _with(smap, **{"modeled.at.seek_fire": "true"}), 0)
+    fb_view = HumanView(102, "fire", 10, 31000, 13000, 10000, 0, 0)
+    assert at.act(obs(4, me(101, "ambulance", 10, 30000, 12000), here, there, fb_view))[0] == Rest()
