@@ -801,6 +801,12 @@ class _MergedState(_State):
             n = neutral[i]
             executed.append(r | n)
             kids.append((np.where(n, ident, q), st, fi, r & ~n))
+        if qaf == "q_sum_all":  # every child but the neutral ones must earn
+            q = np.array([k[0] * w for k, w in zip(kids, self.p.child_weights[node])])
+            earn = ((q > 0) | neutral[:-1]).all(axis=0)
+            quality = np.where(earn, np.where(neutral[:-1], 0.0, q).sum(axis=0), 0.0)
+            return _task_state(quality, np.array([k[1] for k in kids]), np.array([k[2] for k in kids]),
+                               np.array([k[3] for k in kids]))
         if qaf not in qafs.SEQUENCE:
             return super()._combine_kids(node, kids)
         p = self.p
@@ -818,8 +824,13 @@ class _MergedState(_State):
         return _task_state(qafs.accumulate(self.p.qaf[node], q, executed=rn), st, fi, rn)
 
 
+def _sum_all(x: Array, y: Array) -> Array:
+    """``q_sum_all`` of two (combined) children: it is associative."""
+    return np.where((x > 0) & (y > 0), x + y, 0.0)
+
+
 #: QAFs whose children, once done, can be combined into one of them (``_combine``).
-_DECOMPOSABLE = {"q_min": np.minimum, "q_max": np.maximum, "q_sum": np.add,
+_DECOMPOSABLE = {"q_min": np.minimum, "q_max": np.maximum, "q_sum": np.add, "q_sum_all": _sum_all,
                  "q_seq_min": np.minimum, "q_seq_max": np.maximum, "q_seq_sum": np.add,
                  "q_last": None}  # q_last: the latest finisher stays, in its own place
 
@@ -1194,6 +1205,7 @@ def execute_merged(problem: Problem, sequences: Sequence[Sequence[int]], *, limi
         cur.arrays = {name: arr[name] for name in cur.arrays}
         cur.folded = st.folded  # one copy from here on: the steps below update it in place
         _canon_methods(problem, mp, cur, rows)
+        _fold(st, mp, cur.ptr)  # tasks done now can be combined into their parents now
         _combine(problem, st, mp, cur, rows)
         _fold(st, mp, cur.ptr)
         _absorb(problem, mp, cur, rows)

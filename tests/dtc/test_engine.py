@@ -119,13 +119,13 @@ def _compare_with_enumeration(p, plan, ms) -> None:
 
 
 def test_merged_equals_enumeration_on_order_sensitive_structures():
-    """The q_last and q_seq_* shortcuts of the merged evaluation (a child a sibling
-    always outlasts is forgotten, outcomes are merged on what is read of them,
-    simultaneous events are reordered) keep it exact. Plans: every method of a seeded
+    """The shortcuts of the merged evaluation (a q_last child a sibling always
+    outlasts is forgotten, outcomes are merged on what is read of them, simultaneous
+    events are reordered, done children of q_sum_all tasks combined) keep it exact. Plans: every method of a seeded
     structure, each agent's in the order of their q_seq predecessors' count (ties at
     random), so that the shortcuts fire often."""
-    qafs_mix = ("q_last", "q_seq_last", "q_seq_sum", "q_sum", "q_max", "q_last")
-    compared = outran = merged_support = 0
+    qafs_mix = ("q_last", "q_seq_last", "q_seq_sum", "q_sum", "q_sum_all", "q_last")
+    compared = outran = merged_support = sum_all = 0
     for seed in range(60):
         rng = np.random.default_rng(1000 + seed)
         s = random_structure(rng, int(rng.integers(4, 9)), n_agents=int(rng.integers(1, 4)), windows=seed % 2 == 0,
@@ -141,8 +141,9 @@ def test_merged_equals_enumeration_on_order_sensitive_structures():
         mp = engine._merge_plan(p, plan, engine._never_instant(p, ms))
         outran += bool(mp.outran)
         merged_support += any(mp.supports[k][0].size < engine._merged_support(p, k)[0].size for k in ms)
+        sum_all += any(p.qaf[n] == "q_sum_all" for n in mp.combines)
         compared += 1
-    assert compared >= 40 and outran >= 15 and merged_support >= 15
+    assert compared >= 40 and outran >= 15 and merged_support >= 15 and sum_all >= 10
 
 
 def _instant_structure():
