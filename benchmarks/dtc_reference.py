@@ -164,7 +164,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--count", type=int, default=200, help="instances per section (seeds 0..N-1)")
     ap.add_argument("--only", nargs="*", choices=("det", "family"), help="sections to run")
-    ap.add_argument("--time-limit", type=float, default=20.0, help="seconds per MIP solve")
+    ap.add_argument("--time-limit", type=float, default=120.0, help="seconds (wall) per MIP solve")
     ap.add_argument("--no-unbounded", action="store_true", help="skip the unbounded-DTC comparison")
     ap.add_argument("--show", type=int, default=0, help="print the plans of the N worst ratios")
     args = ap.parse_args()
