@@ -12,7 +12,9 @@ Sections:
 
 - ``det``: the deterministic variant of the benchmark family (``random_structure`` with
   the family's settings and ``points=1``, seeds 30,000 + i): the reference is the exact
-  optimum (proven, or a bound where the solver stopped);
+  optimum over whole root alternatives (``alternatives=True``, the space DTC with
+  unbounded alternatives searches; proven, or a bound where the solver stopped), and
+  also over parts of alternatives (a method may run for its NLEs alone);
 - ``family``: the benchmark family itself (``benchmark_structure``, two-point outcomes):
   the model proposes plans (``proposer="best"``: on expected values, on every duration
   at its largest value, and on 8 sampled scenarios), the engine evaluates each exactly
@@ -74,9 +76,12 @@ def ordered_as_well(structure, ref, normalisers) -> bool:
     return got >= 0.99 * ref.goodness - 1e-12
 
 
-def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: bool, show: int = 0) -> None:
+def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: bool, show: int = 0,
+        wide: bool = False) -> None:
     kind = "proposer on expected values" if means else "exact optimum"
-    print(f"## {name}: {count} instances, reference = {kind}, time limit {time_limit:g} s per solve")
+    print(f"## {name}: {count} instances, reference = {kind} over whole root alternatives, time limit"
+          f" {time_limit:g} s per solve")
+    wider: list[tuple[float, int]] = []  # ratios against the optimum over parts of alternatives
     ratios, cpu_dtc, cpu_ref, unproven, not_reproduced, strict, above = [], [], [], [], [], 0, []
     no_schedule, model_earns, inexact, unb = [], [], 0, []
     plans: dict = {}
@@ -89,7 +94,8 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
         except NoFeasibleSchedule:
             no_schedule.append(seed)
             if not means:  # does any schedule the model admits earn? (weights: quality only)
-                got = optimum(s, normalisers=(1.0, 1.0, 1.0), criteria=(1, 0, 0), time_limit=time_limit)
+                got = optimum(s, normalisers=(1.0, 1.0, 1.0), criteria=(1, 0, 0), time_limit=time_limit,
+                              alternatives=True)
                 if got.expected_quality > 0:
                     model_earns.append(seed)
             continue
@@ -97,9 +103,12 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
         top = rated[0]
         if means:
             ref = optimum(s, normalisers=normalisers_of(rated), time_limit=time_limit, proposer="best",
-                          samples=SAMPLES, rng=np.random.default_rng(seed))
+                          samples=SAMPLES, rng=np.random.default_rng(seed), alternatives=True)
         else:
-            ref = optimum(s, normalisers=normalisers_of(rated), time_limit=time_limit)
+            ref = optimum(s, normalisers=normalisers_of(rated), time_limit=time_limit, alternatives=True)
+            if wide:
+                part = optimum(s, normalisers=normalisers_of(rated), time_limit=time_limit)
+                wider.append((top.goodness / part.goodness, seed))
         cpu_ref.append(ref.cpu_seconds)
         ratio = top.goodness / ref.goodness
         ratios.append((ratio, seed))
@@ -133,6 +142,11 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
         print(f"  - seed {sd}: top E[Q] {top.expected_quality:.3g} E[D] {top.expected_duration:.3g} E[C]"
               f" {top.expected_cost:.3g} {top.sequences}; reference E[Q] {ref.expected_quality:.3g} E[D]"
               f" {ref.expected_duration:.3g} E[C] {ref.expected_cost:.3g} {ref.sequences}")
+    if wider:
+        w = sum(r >= 0.99 - 1e-12 for r, _ in wider)
+        print(f"- against the optimum over parts of alternatives too (a method may run for its NLEs alone):"
+              f" within 1% {w}/{len(wider)}; it beats the whole-alternative optimum by more than 1e-6 on"
+              f" {sum(a < b - 1e-9 for (a, _), (b, _) in zip(wider, ratios))}")
     if losses:
         print(f"- of the {len(losses)} more than 1% below: the scheduler's own ordering of the reference's method"
               f" set comes within 1% of the reference on {sum(losses)} (so its focusing never kept that set),"
@@ -180,7 +194,7 @@ def main() -> None:
     for name in args.only or ("det", "family"):
         if name == "det":
             run("deterministic variant (points=1)", deterministic_structure, args.count, args.time_limit,
-                not args.no_unbounded, means=False, show=args.show)
+                not args.no_unbounded, means=False, show=args.show, wide=True)
         else:
             run("benchmark family (benchmark_structure, 2-point outcomes)", family_structure, args.count,
                 args.time_limit, not args.no_unbounded, means=True, show=args.show)

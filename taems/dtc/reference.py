@@ -413,8 +413,9 @@ class _Builder:
     """The MIP of one problem (see the module docstring)."""
 
     def __init__(self, problem: Problem, proposer: str | None, strict: bool,
-                 data: list[_MethodData] | None = None) -> None:
+                 data: list[_MethodData] | None = None, alternatives: bool = False) -> None:
         self.p = p = problem
+        self.alternatives = alternatives
         self.means = means = proposer is not None
         self.strict = strict
         self.data = _method_data(p, proposer) if data is None else data
@@ -575,6 +576,8 @@ class _Builder:
             if dl < np.inf:  # a method that runs meets its deadline
                 m.le(self.f[k], dl + _TOL + (self.latest(k) + self.horizon) * (1 - self.x[k]))
         self._exactly_one()
+        if self.alternatives:
+            self._whole_alternatives()
         self._orders()
         self._gates()
         D = m.var(0.0, H)
@@ -761,6 +764,24 @@ class _Builder:
                     m.le(self.x[k], b)
             m.le(sum(h, _Expr()), 1.0)
 
+    def _whole_alternatives(self) -> None:
+        """``alternatives=True``: a task that needs every child (q_min, q_sum_all) and has
+        a method in the plan has one under every child (children with no method that
+        can ever earn excepted), as in a root alternative of SPEC 2.1."""
+        p, m = self.p, self.m
+        for n, qaf in enumerate(p.qaf):
+            if not qaf or qafs.combination_kind(qaf) != "and":
+                continue
+            groups = [[k for k in p.under[c] if self.usable[k]] for c in p.children[n]]
+            groups = [g for g in groups if g]
+            if len(groups) < 2:
+                continue
+            used = m.binary()
+            for g in groups:
+                for k in g:
+                    m.le(self.x[k], used)
+                m.le(used, sum((self.x[k] for k in g), _Expr()))
+
     def _orders(self) -> None:
         """One method at a time per agent: a precedence binary per pair of its methods."""
         p, m = self.p, self.m
@@ -892,6 +913,7 @@ def optimum(
     proposer: str | None = None,
     samples: int = 0,
     rng: np.random.Generator | None = None,
+    alternatives: bool = False,
     agent: str | None = None,
     root: str | None = None,
 ) -> Optimum:
@@ -922,6 +944,12 @@ def optimum(
         model solved on that scenario).
     rng : numpy.random.Generator, optional
         Required when ``samples`` > 0.
+    alternatives : bool
+        Admit only plans that are whole root alternatives (SPEC 2.1): a ``q_min`` or
+        ``q_sum_all`` task with a method in the plan has one under every child (that
+        has a method able to earn), the space the scheduler with unbounded
+        alternatives searches. Default: any part of an alternative (a method may run
+        for its NLEs alone, its task earning nothing).
     agent, root : optional
         As for :func:`taems.dtc.schedule`.
 
@@ -946,20 +974,22 @@ def optimum(
     if samples and (proposer != "best" or rng is None):
         raise ValueError("samples need proposer='best' and an rng")
     if proposer == "best":
-        got = [_optimum(problem, normalisers, weights, time_limit, p) for p in ("mean", "safe")]
-        got += [_optimum(problem, normalisers, weights, time_limit, "sample", _sampled_data(problem, rng))
-                for _ in range(samples)]  # type: ignore[arg-type]
+        got = [_optimum(problem, normalisers, weights, time_limit, p, alternatives=alternatives)
+               for p in ("mean", "safe")]
+        got += [_optimum(problem, normalisers, weights, time_limit, "sample", _sampled_data(problem, rng),  # type: ignore[arg-type]
+                         alternatives=alternatives) for _ in range(samples)]
         best = max(got, key=lambda o: o.goodness)  # ties: the first (mean, then safe, then samples)
     else:
-        best = _optimum(problem, normalisers, weights, time_limit, proposer)
+        best = _optimum(problem, normalisers, weights, time_limit, proposer, alternatives=alternatives)
     return replace(best, cpu_seconds=time.process_time() - started)
 
 
 def _optimum(problem: Problem, normalisers: tuple[float, float, float], weights: tuple[float, float, float],
-             time_limit: float | None, proposer: str | None, data: list[_MethodData] | None = None) -> Optimum:
+             time_limit: float | None, proposer: str | None, data: list[_MethodData] | None = None, *,
+             alternatives: bool = False) -> Optimum:
     result = None
     for strict in (False, True):
-        builder = _Builder(problem, proposer, strict, data)
+        builder = _Builder(problem, proposer, strict, data, alternatives)
         objective = builder.build(normalisers, weights)
         solved = _solve(builder.m, objective, time_limit)
         if solved.x is None:

@@ -10,8 +10,8 @@ scheduler leaves it out):
   optimum must equal its best under the fixed objective;
 - ``exact_best``: every plan :func:`taems.dtc.exact` enumerates (each root alternative,
   its methods that can earn, every order): part of the model's space, so the model's
-  optimum is at least its best, and equal where no better plan leaves out a method an
-  alternative needs.
+  optimum is at least its best; with ``alternatives=True`` (whole root alternatives
+  only) the model's optimum must equal it.
 """
 
 from __future__ import annotations
@@ -120,6 +120,8 @@ def check(seed, s, normalisers):
     assert got.goodness == pytest.approx(want, abs=1e-6), (seed, got.goodness, want)
     ex = exact_best(s, normalisers)
     assert got.goodness >= ex - 1e-6, (seed, got.goodness, ex)
+    whole = reference.optimum(s, normalisers=normalisers, time_limit=None, alternatives=True)
+    assert whole.optimal and whole.goodness == pytest.approx(ex, abs=1e-6), (seed, whole.goodness, ex)
     top = schedule(s)[0]
     assert top.goodness <= got.goodness + 1e-9, (seed, top.goodness, got.goodness)  # top is in the model's space
     return got, want, ex
