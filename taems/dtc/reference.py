@@ -12,7 +12,12 @@ A schedule is a set R of methods that run, an order per agent and start times:
 
 - R is part of a root alternative (SPEC section 2): at most one child of every
   ``q_exactly_one`` task has methods in R; any other subset is allowed (a method of
-  an alternative that is left out is one the scheduler would drop);
+  an alternative that is left out is one the scheduler would drop), so a method may
+  run for its NLEs alone while its ``q_min`` task earns nothing. With
+  ``alternatives=True`` R must be a whole alternative instead (every child of a
+  ``q_min`` or ``q_sum_all`` task that R touches has a method in R, unless none of
+  its methods can ever earn): the space :func:`taems.dtc.exact` and the scheduler with
+  unbounded alternatives search;
 - every method of R runs and earns: its enablers are active before it starts (plus
   the delay), no disabler is active when it starts, and it finishes by its deadline
   (a late method earns 0 and would only add time and cost);
