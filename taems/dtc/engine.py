@@ -739,6 +739,11 @@ def execute_point(problem: Problem, sequences: Sequence[Sequence[int]], scen: Sc
 # added). A task is folded into its (quality, start, finish, ran) once all its methods
 # are done and nothing reads them any more; times nothing reads are reset. Expectations are exact (the same rules as
 # :func:`execute`, on the same joint distribution), and so are the final distributions.
+# Three more ways to carry less, each exact: when no method can finish the moment it
+# starts (:func:`_never_instant`), events at the same time are carried out in the order
+# that lets most be folded first (:func:`_releasing_first`); a ``q_last`` child that a
+# sibling always outlasts is forgotten (:func:`_outlasted`); a method's outcomes are
+# drawn only as finely as what is read of them (:func:`_merged_support`).
 
 #: Largest number of merged scenarios :func:`execute_merged` carries before giving up,
 #: by default (a failed attempt then costs about one 4,096-scenario evaluation).
