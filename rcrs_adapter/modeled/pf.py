@@ -325,9 +325,10 @@ class PoliceForce(ModeledAgent):
         return min(reachable, key=lambda r: (from_fb[r], mine[r], r), default=None)
 
     def _fire_anchor(self) -> EntityId | None:
-        """Where an FB was last known to be: seen there, heard from there (it was
-        within voice range of the PF), or where it started (RCRS tells every agent
-        where the others start); the most recent of these."""
+        """Where an FB was last known to be, or is bound for: seen there, heard from
+        there (it was within voice range of the PF), where it started (RCRS tells
+        every agent where the others start), or a building holding a buried civilian
+        (an FB goes there to dig); the most recent of these."""
         best = None
         for view in self.memory.humans.values():
             if view.kind != "fire" or view.position not in self.static_map.areas:
@@ -335,9 +336,15 @@ class PoliceForce(ModeledAgent):
             key = (-self.memory.last_seen.get(view.id, 0), view.id)
             if best is None or key < best[0]:
                 best = (key, view.position)
-        if self._fire_heard is not None and (best is None or self._fire_heard[0] > -best[0][0]):
-            return self._fire_heard[1]
-        return None if best is None else best[1]
+        latest = None if best is None else (-best[0][0], best[1])
+        if self._fire_heard is not None and (latest is None or self._fire_heard[0] > latest[0]):
+            latest = self._fire_heard
+        # an FB goes to the buried civilians: one learnt of since is a fresher clue
+        for area in self._trapped_civilian_areas():
+            learnt = self._learnt.get(area, self.time)
+            if latest is None or learnt > latest[0]:
+                latest = (learnt, area)
+        return None if latest is None else latest[1]
 
     def _explore_target(self) -> EntityId | None:
         seen = self.memory.road_blockades  # roads seen at least once

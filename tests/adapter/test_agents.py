@@ -233,6 +233,12 @@ def test_door_near_fire_takes_the_door_nearest_the_fire_brigade():
     msg = protocol.encode(protocol.CivilianMessage(900, 10, 30000, 14000, 8000, 50, 30))
     pf.act(obs(9, me(100, "police", 3, 50000, 4000), heard=[heard(102, msg)]))
     assert pf._fire_anchor() == 3 and pf._door_target() == 2
+    # a buried civilian learnt of later is a fresher clue: the FB is bound there
+    pf = PoliceForce(100, smap, 0)
+    pf.act(obs(3, me(100, "police", 3, 50000, 4000), fb_view))
+    assert pf._fire_anchor() == 1
+    pf.act(obs(9, me(100, "police", 3, 50000, 4000), HumanView(900, "civilian", 10, 30000, 14000, 8000, 50, 30)))
+    assert pf._fire_anchor() == 10
 
 
 def test_ambulance_seek_fire_moves_on_from_a_buried_civilian_nobody_digs():
