@@ -130,13 +130,15 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
     n = len(ratios)
     within = sum(r >= 0.99 - 1e-12 for r, _ in ratios)
     print(f"- compared: {n} (no schedule from the default run: {len(no_schedule)}"
-          + ("" if means else f"; the model finds one that earns on {len(model_earns)} of them: seeds {model_earns}") + ")")
+          + ("" if means else f"; the model finds one that earns on {len(model_earns)} of them:"
+                               f" seeds {model_earns}") + ")")
     print(f"- focused top within 1% of the reference: {within}/{n} ({100 * within / max(1, n):.1f}%);"
           f" equal (ratio >= 1 - 1e-9): {sum(r >= 1 - 1e-9 for r, _ in ratios)}/{n}")
     worst = sorted(ratios)[:5]
     print("- worst ratios: " + ", ".join(f"{r:.4f} (seed {sd})" for r, sd in worst))
     if ratios:
-        print(f"- median ratio {statistics.median(r for r, _ in ratios):.4f}, mean {statistics.mean(r for r, _ in ratios):.4f}")
+        values = [r for r, _ in ratios]
+        print(f"- median ratio {statistics.median(values):.4f}, mean {statistics.mean(values):.4f}")
     for r, sd in worst[:show]:
         top, ref = plans[sd]
         print(f"  - seed {sd}: top E[Q] {top.expected_quality:.3g} E[D] {top.expected_duration:.3g} E[C]"
@@ -156,7 +158,8 @@ def run(name: str, make, count: int, time_limit: float, unbounded: bool, means: 
               + ", ".join(f"{r:.4f} (seed {sd})" for r, sd in sorted(above, reverse=True)[:5]))
     if not means:
         print(f"- optimality proven: {n - len(unproven)}/{n}; solved again with earliest starts enforced:"
-              f" {strict}; engine does not reproduce the model's objective: {len(not_reproduced)} {not_reproduced[:10]}")
+              f" {strict}; engine does not reproduce the model's objective: {len(not_reproduced)}"
+              f" {not_reproduced[:10]}")
         for seed, g, b, rb in unproven[:10]:
             print(f"  - seed {seed}: not proven, best {g:.4f}, bound {b:.4f} (ratio at least {rb:.4f})")
     else:

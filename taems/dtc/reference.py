@@ -981,8 +981,9 @@ def optimum(
     if proposer == "best":
         got = [_optimum(problem, normalisers, weights, time_limit, p, alternatives=alternatives)
                for p in ("mean", "safe")]
-        got += [_optimum(problem, normalisers, weights, time_limit, "sample", _sampled_data(problem, rng),  # type: ignore[arg-type]
-                         alternatives=alternatives) for _ in range(samples)]
+        for _ in range(samples):
+            data = _sampled_data(problem, rng)  # type: ignore[arg-type]
+            got.append(_optimum(problem, normalisers, weights, time_limit, "sample", data, alternatives=alternatives))
         best = max(got, key=lambda o: o.goodness)  # ties: the first (mean, then safe, then samples)
     else:
         best = _optimum(problem, normalisers, weights, time_limit, proposer, alternatives=alternatives)
