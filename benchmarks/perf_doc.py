@@ -16,6 +16,7 @@ SECTIONS = (
     ("parse.md", "Language: parsing and writing (benchmarks/parse.py)"),
     ("dtc.md", "Scheduler (benchmarks/dtc.py)"),
     ("dtc-montecarlo.md", "Scheduler: Monte Carlo agreement and engine speed (benchmarks/dtc_montecarlo.py)"),
+    ("dtc-reference.md", "Scheduler: the MIP reference (benchmarks/dtc_reference.py)"),
     ("sim-world.md", "Simulator: maps, config, collapse"),
     ("sim.md", "Simulator: the engine (benchmarks/sim.py)"),
     ("agents.md", "Default agents and calibration (benchmarks/agents.py)"),

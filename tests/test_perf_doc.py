@@ -20,3 +20,14 @@ def test_headings_move_down_outside_code_only():
         sys.path.pop(0)
     text = "# Title\n## Part\n```sh\n# a shell comment\n```\n### Sub"
     assert demoted(text) == "### Part\n```sh\n# a shell comment\n```\n#### Sub"
+
+
+def test_every_perf_page_is_listed():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    try:
+        from perf_doc import SECTIONS
+    finally:
+        sys.path.pop(0)
+    listed = {name for name, _ in SECTIONS} | {"headline.md"}
+    pages = {p.name for p in (ROOT / "docs" / "perf").glob("*.md")}
+    assert pages - listed == set(), "a docs/perf page that benchmarks/perf_doc.py leaves out"
