@@ -116,7 +116,6 @@ COMPARE_LIMIT = 10_000
 
 
 def bench_random30(quick: bool) -> None:
-    from taems.dtc.problem import compile_problem
     from taems.dtc.schedule import may_earn
 
     count = 30 if quick else 200
