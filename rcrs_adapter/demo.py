@@ -7,7 +7,8 @@ scenario's own seed (4 configurations x 2 teams x 6 runs = 48 runs of 300
 cycles), on a pool of as many processes as there are cores (at most 4). A run
 takes about 2 s, so on 2 cores the demo finishes in a minute or two; the issue's
 full figure uses 10 seeds: ``rcrs experiment scores --seeds 10``. An interrupted
-demo resumes where it stopped (delete ``results/`` to start afresh).
+demo resumes where it stopped; rows written by other code or scenarios are moved
+aside to ``rows.previous.jsonl`` and the demo starts afresh.
 """
 
 from __future__ import annotations
@@ -30,11 +31,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--seeds", type=int, default=DEFAULT_SEEDS)
     parser.add_argument("--workers", type=int, default=min(4, os.cpu_count() or 1))
     parser.add_argument("--out", type=Path, default=Path("results"))
+    parser.add_argument("--cycles", type=int, help=argparse.SUPPRESS)  # for the tests
     args = parser.parse_args(argv)
+    from rcrs_adapter.experiments import StaleResults, claim_results, scenarios_dir
+
+    try:
+        args.out.mkdir(parents=True, exist_ok=True)
+        claim_results(args.out, scenarios_dir())
+    except StaleResults:
+        (args.out / "rows.jsonl").replace(args.out / "rows.previous.jsonl")
+        print(f"{args.out / 'rows.jsonl'} came from other code or scenarios: moved to rows.previous.jsonl",
+              flush=True)
     print(f"score experiment: default vs modeled agents, {args.seeds} seeds + each scenario's own seed, "
           f"{args.workers} worker(s)", flush=True)
+    extra = ["--cycles", str(args.cycles)] if args.cycles else []
     return rcrs(["experiment", "scores", "--seeds", str(args.seeds), "--workers", str(args.workers),
-                 "--out", str(args.out)])
+                 "--out", str(args.out), *extra])
 
 
 if __name__ == "__main__":

@@ -7,7 +7,9 @@ The pipeline, one module per stage::
         --(criteria)--> rated Schedules, best first
 
 :func:`schedule` runs it; :func:`exact` is the exhaustive reference (every
-alternative, every order); :func:`simulate` executes a schedule by Monte Carlo.
+alternative, every order); :func:`optimum` a mixed-integer one for larger
+deterministic structures (the ``reference`` extra); :func:`simulate` executes a
+schedule by Monte Carlo.
 
 Examples
 --------
@@ -25,13 +27,14 @@ from __future__ import annotations
 from taems.dtc.criteria import rate, resolve_criteria
 from taems.dtc.exact import exact
 from taems.dtc.pipeline import schedule
-from taems.dtc.reference import optimum  # noqa: F401  (the MIP reference; its solver is the 'reference' extra)
+from taems.dtc.reference import optimum
 from taems.dtc.simulate import SimulationResult, simulate
 from taems.dtc.types import CriteriaOptions, Normalization, Schedule
 
 __all__ = [
     "schedule",
     "exact",
+    "optimum",
     "simulate",
     "Schedule",
     "CriteriaOptions",
