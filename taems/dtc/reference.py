@@ -65,8 +65,8 @@ Examples
 ...     Task("T", qaf="q_sum", subtasks=("a", "b")),
 ...     Method("a", agent="A", outcomes=(Outcome.certain(quality=4, duration=2),)),
 ...     Method("b", agent="A", outcomes=(Outcome.certain(quality=6, duration=3),))))
->>> best = optimum(s, normalisers=(10.0, 5.0, 0.0))  # doctest: +SKIP
->>> sorted(best.sequences[0]), round(best.goodness, 3), best.optimal  # doctest: +SKIP
+>>> best = optimum(s, normalisers=(10.0, 5.0, 0.0))
+>>> sorted(best.sequences[0]), round(best.goodness, 3), best.optimal
 (['a', 'b'], 0.7, True)
 
 (The examples are skipped by the doctest run, which cannot assume the solver is
