@@ -68,9 +68,6 @@ Examples
 >>> best = optimum(s, normalisers=(10.0, 5.0, 0.0))
 >>> sorted(best.sequences[0]), round(best.goodness, 3), best.optimal
 (['a', 'b'], 0.7, True)
-
-(The examples are skipped by the doctest run, which cannot assume the solver is
-installed; ``tests/dtc/test_reference.py`` runs this one.)
 """
 
 from __future__ import annotations
