@@ -33,11 +33,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=Path("results"))
     parser.add_argument("--cycles", type=int, help=argparse.SUPPRESS)  # for the tests
     args = parser.parse_args(argv)
-    from rcrs_adapter.experiments import StaleResults, claim_results, scenarios_dir
+    from rcrs_adapter.experiments import scenarios_dir
+    from rcrs_adapter.sweep import StaleResults, claim_results
 
     try:
         args.out.mkdir(parents=True, exist_ok=True)
-        claim_results(args.out, scenarios_dir())
+        claim_results(args.out / "rows.jsonl", [scenarios_dir()])
     except StaleResults:
         (args.out / "rows.jsonl").replace(args.out / "rows.previous.jsonl")
         print(f"{args.out / 'rows.jsonl'} came from other code or scenarios: moved to rows.previous.jsonl",

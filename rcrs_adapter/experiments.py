@@ -21,22 +21,20 @@ Runs go through :func:`rcrs_adapter.sweep.run_sweep`, so they can be spread over
 processes or a Dask cluster and an interrupted experiment resumes from
 ``rows.jsonl``. ``source.json`` beside it fingerprints the code and the scenario
 files the rows came from; rows of other code or scenarios are never reused
-(:class:`StaleResults`).
+(:class:`rcrs_adapter.sweep.StaleResults`).
 """
 
 from __future__ import annotations
 
 import concurrent.futures as cf
 import csv
-import hashlib
-import json
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from rcrs_adapter.sweep import RunSpec, mean_ci95, run_sweep
+from rcrs_adapter.sweep import RunSpec, claim_results, mean_ci95, run_sweep
 
 __all__ = [
     "AGENT_SETS",
@@ -47,8 +45,6 @@ __all__ = [
     "scenarios_dir",
     "experiment_runs",
     "run_experiment",
-    "StaleResults",
-    "source_fingerprint",
     "summarise_scores",
     "improvement",
     "summarise_robustness",
@@ -168,7 +164,7 @@ def run_experiment(
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
         rows_path = out / "rows.jsonl"
-        claim_results(out, scenarios or scenarios_dir())
+        claim_results(rows_path, [scenarios or scenarios_dir()])
     wanted = {r.key for r in runs}
     rows = [
         r
@@ -182,50 +178,6 @@ def run_experiment(
     if out is not None:
         write_outputs(summary, out, rows)
     return summary
-
-
-class StaleResults(ValueError):
-    """``rows.jsonl`` in the output folder came from other code or scenarios, so
-    resuming from it would mix their rows with this checkout's."""
-
-
-_SOURCE_SUFFIXES = (".py", ".taems", ".cfg", ".lark", ".proto")
-
-
-def source_fingerprint(scenarios: Path) -> dict[str, str]:
-    """sha256 of the packages' source (``taems`` and ``rcrs_adapter``: every
-    ``.py``, ``.taems``, ``.cfg``, ``.lark``, ``.proto`` file, by relative path) and
-    of every file under ``scenarios``: what the rows of an experiment depend on."""
-    import taems
-
-    def digest(root: Path, files: Sequence[Path]) -> str:
-        h = hashlib.sha256()
-        for f in sorted(files, key=lambda f: f.relative_to(root).as_posix()):
-            h.update(f.relative_to(root).as_posix().encode() + b"\0" + f.read_bytes() + b"\0")
-        return h.hexdigest()
-
-    packages = [Path(taems.__file__).parent, Path(__file__).parent]
-    code = [f for pkg in packages for f in pkg.rglob("*") if f.suffix in _SOURCE_SUFFIXES and f.is_file()]
-    return {"code": digest(packages[0].parent, code),
-            "scenarios": digest(scenarios, [f for f in scenarios.rglob("*") if f.is_file()])}
-
-
-def claim_results(out: Path, scenarios: Path) -> None:
-    """Record in ``out/source.json`` what the rows of ``out/rows.jsonl`` come from;
-    :class:`StaleResults` when rows are there already and came from other code or
-    scenarios (or from a run that recorded nothing)."""
-    stamp, rows = out / "source.json", out / "rows.jsonl"
-    current = source_fingerprint(scenarios)
-    if rows.exists() and rows.stat().st_size:
-        try:
-            previous = json.loads(stamp.read_text())
-        except (OSError, ValueError):
-            previous = None
-        if previous != current:
-            what = "no record of its source" if previous is None else " and ".join(
-                k for k in ("code", "scenarios") if previous.get(k) != current[k]) + " changed since"
-            raise StaleResults(f"{rows}: {what}; its rows would be reused: delete it or choose another --out")
-    stamp.write_text(json.dumps(current, sort_keys=True) + "\n")
 
 
 # --- summaries ----------------------------------------------------------------------------

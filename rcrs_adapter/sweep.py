@@ -50,6 +50,9 @@ __all__ = [
     "run_one",
     "run_sweep",
     "read_rows",
+    "claim_results",
+    "source_fingerprint",
+    "StaleResults",
     "load_sweep_spec",
     "executor",
     "SerialExecutor",
@@ -319,6 +322,54 @@ def executor(
             yield pool
     else:
         yield SerialExecutor()
+
+
+class StaleResults(ValueError):
+    """A results file came from other code or scenarios, so resuming from it would
+    mix their rows with this checkout's."""
+
+
+_SOURCE_SUFFIXES = (".py", ".taems", ".cfg", ".lark", ".proto")
+
+
+def source_fingerprint(scenarios: Sequence[Path]) -> dict[str, str]:
+    """sha256 of the packages' source (``taems`` and ``rcrs_adapter``: every
+    ``.py``, ``.taems``, ``.cfg``, ``.lark``, ``.proto`` file, by relative path) and
+    of every file under each of ``scenarios`` (by folder name and relative path):
+    what the rows of a sweep depend on."""
+    import taems
+
+    def digest(files: Sequence[tuple[str, Path]]) -> str:
+        h = hashlib.sha256()
+        for name, f in sorted(files):
+            h.update(name.encode() + b"\0" + f.read_bytes() + b"\0")
+        return h.hexdigest()
+
+    packages = [Path(taems.__file__).parent, Path(__file__).parent]
+    code = [(f.relative_to(pkg.parent).as_posix(), f) for pkg in packages for f in pkg.rglob("*")
+            if f.suffix in _SOURCE_SUFFIXES and f.is_file()]
+    data = [(f"{d.name}/{f.relative_to(d).as_posix()}", f) for d in sorted(set(scenarios)) for f in d.rglob("*")
+            if f.is_file()]
+    return {"code": digest(code), "scenarios": digest(data)}
+
+
+def claim_results(rows: Path, scenarios: Sequence[Path]) -> None:
+    """Record in ``rows``' stamp (``source.json`` beside ``rows.jsonl``, else
+    ``NAME.source.json``) what its rows come from; :class:`StaleResults` when rows
+    are there already and came from other code or scenarios (or from a run that
+    recorded nothing)."""
+    stamp = rows.with_name("source.json" if rows.name == "rows.jsonl" else rows.stem + ".source.json")
+    current = source_fingerprint([Path(d) for d in scenarios])
+    if rows.exists() and rows.stat().st_size:
+        try:
+            previous = json.loads(stamp.read_text())
+        except (OSError, ValueError):
+            previous = None
+        if previous != current:
+            what = "no record of its source" if previous is None else " and ".join(
+                k for k in ("code", "scenarios") if previous.get(k) != current[k]) + " changed since"
+            raise StaleResults(f"{rows}: {what}; its rows would be reused: delete it or choose another --out")
+    stamp.write_text(json.dumps(current, sort_keys=True) + "\n")
 
 
 def run_sweep(

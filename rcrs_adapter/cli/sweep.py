@@ -26,12 +26,13 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from rcrs_adapter.sim.errors import SimError
-    from rcrs_adapter.sweep import load_sweep_spec, read_rows, run_sweep
+    from rcrs_adapter.sweep import claim_results, load_sweep_spec, read_rows, run_sweep
 
     out = args.out or args.spec.with_suffix(".jsonl")
     try:
         spec = load_sweep_spec(args.spec)
         wanted = {r.key for r in spec.runs}
+        claim_results(out, sorted({Path(r.scenario) for r in spec.runs}))
         done = {(r["scenario"], r["agents"], r["configuration"], r["replicate"]) for r in read_rows(out)}
         with executor_from_args(args) as ex:
             rows = run_sweep(spec.runs, executor=ex, out=out, progress=True)

@@ -6,7 +6,8 @@ import json
 import pytest
 
 from rcrs_adapter import demo
-from rcrs_adapter.experiments import StaleResults, claim_results, scenarios_dir
+from rcrs_adapter.experiments import scenarios_dir
+from rcrs_adapter.sweep import StaleResults, claim_results
 
 
 def test_demo_writes_the_table_and_resumes_only_its_own_rows(tmp_path, capsys):
@@ -36,11 +37,32 @@ def test_rows_of_other_scenarios_are_refused(tmp_path):
     out.mkdir()
     (out / "rows.jsonl").write_text('{"scenario": "score-1"}\n')
     with pytest.raises(StaleResults, match="no record of its source"):
-        claim_results(out, scenarios_dir())
+        claim_results(out / "rows.jsonl", [scenarios_dir()])
     fresh = tmp_path / "fresh"
     fresh.mkdir()
-    claim_results(fresh, scenarios_dir())  # no rows yet: only records the source
+    claim_results(fresh / "rows.jsonl", [scenarios_dir()])  # no rows yet: only records the source
     stamp = json.loads((fresh / "source.json").read_text())
     (out / "source.json").write_text(json.dumps({**stamp, "scenarios": "x"}))
     with pytest.raises(StaleResults, match="scenarios changed since"):
-        claim_results(out, scenarios_dir())
+        claim_results(out / "rows.jsonl", [scenarios_dir()])
+
+
+def test_rcrs_sweep_refuses_rows_of_a_changed_scenario(tmp_path, capsys):
+    import shutil
+
+    from rcrs_adapter.cli import main as rcrs
+
+    shutil.copytree(scenarios_dir() / "score-1", tmp_path / "scen")
+    spec = tmp_path / "s.toml"
+    spec.write_text('name = "t"\nscenarios = ["scen"]\nagents = ["default"]\nreplicates = 1\ncycles = 3\n')
+    assert rcrs(["sweep", str(spec)]) == 0
+    rows = (tmp_path / "s.jsonl").read_bytes()
+    assert (tmp_path / "s.source.json").exists()
+    assert rcrs(["sweep", str(spec)]) == 0  # resumes: the same rows
+    assert (tmp_path / "s.jsonl").read_bytes() == rows
+    config = next((tmp_path / "scen" / "config").glob("*.cfg"))
+    config.write_text(config.read_text() + "\n# edited\n")
+    capsys.readouterr()
+    assert rcrs(["sweep", str(spec)]) == 1
+    assert "scenarios changed since" in capsys.readouterr().err
+    assert (tmp_path / "s.jsonl").read_bytes() == rows  # nothing lost
