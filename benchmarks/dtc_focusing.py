@@ -83,6 +83,7 @@ class Cut:
     serial_rank: int  # the part's rank there with durations from :func:`serial_duration`
     feasible_rank: int  # ... and quality only from methods enabled inside the set and on time there
     fixed_rank: int  # the part's rank there by the goodness with S's normalisers (the estimates as they are)
+    scale: tuple[float, float, float]  # the candidates' bestQ, maxD, maxC over S's
 
 
 @dataclass
@@ -201,7 +202,9 @@ def traced_generate(problem, options, r_mask: int, dead: int, normalisers, rescu
             fixed_rank = min(int(np.flatnonzero(fixed == i)[0]) for i in holds(alts, part))
             trace.cut = Cut(problem.labels[n], problem.qaf[n], stage, len(alts), best, row(at[best]),
                             row(at[NODE_CAP - 1]), unenabled, closure_rank, cap, usable_rank, serial_rank,
-                            feasible_rank, fixed_rank)
+                            feasible_rank, fixed_rank,
+                            tuple(float(np.max(v)) / x if x > 0 else np.inf
+                                  for v, x in zip((alts.quality, alts.duration, alts.cost), normalisers)))
         return out
 
     def visit(n: int) -> AlternativeSet:
@@ -265,6 +268,7 @@ class Loss:
     cause: str
     detail: str
     fix: str = ""
+    scale: tuple[float, float, float] | None = None
 
 
 def why(c: Cut) -> str:
@@ -320,7 +324,9 @@ def classify(seed: int, s, rated, ref) -> Loss:
                         f" rank {c.closure_rank + 1} counting only enabled methods' quality; rank"
                         f" {c.usable_rank + 1} with quality capped at {c.usable:.3g} (q_min ancestors); rank {c.serial_rank + 1}"
                         f" with serial durations, {c.feasible_rank + 1} also counting only on-time enabled methods, {c.fixed_rank + 1}"
-                        f" rated with S's normalisers; {then}", fix="top K" if got and got[0] < K else "no")
+                        f" rated with S's normalisers; the candidates' bestQ, maxD, maxC are"
+                        f" {', '.join(f'{x:.2g}' for x in c.scale)} x S's; {then}", fix="top K" if got and got[0] < K else "no",
+                        scale=c.scale)
         return Loss(seed, ratio, "not generated", f"part never formed at {trace.missing} (no cut)")
     rank = hits[0]
     ev, _ = order(problem, R)
@@ -394,6 +400,11 @@ def main() -> None:
               " maxC instead of the node's candidates'): "
               + ", ".join(f"{w} {n}" for w, n in single.most_common()))
         print("    combinations: " + ", ".join(f"{w} {n}" for w, n in whys.most_common()))
+    scales = [x.scale for x in losses if x.scale]
+    if scales:
+        med = np.median(np.array(scales), axis=0)
+        print("  - at the cut, the candidates' bestQ, maxD, maxC over S's (median): "
+              + ", ".join(f"{x:.2f}" for x in med))
     rescued = Counter(x.fix for x in losses if x.cause == "not generated")
     if rescued:
         print(f"  - kept through every cut on its path, it ranks in the root's first K on {rescued['top K']}")
