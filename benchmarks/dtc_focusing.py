@@ -95,27 +95,24 @@ class Trace:
     notes: list = field(default_factory=list)
 
 
-def on_time(problem, mask: int) -> set[int]:
-    """The methods of ``mask`` that meet their deadline in :func:`serial_duration`'s run."""
+def serial_run(problem, mask: int) -> tuple[list[float], set[int]]:
+    """Each agent's methods of ``mask`` run one after another in order of earliest start
+    time, each waiting for its earliest start: per agent its finish (the estimate
+    ``generate`` uses adds every method's earliest start time to its agent's sum
+    instead), and the methods that meet their deadline in that run."""
     finish = [0.0] * max(1, len(problem.agent_names))
-    out = set()
+    on_time = set()
     for k in sorted(members(mask), key=lambda k: (problem.methods[k].est, k)):
         m = problem.methods[k]
         finish[m.agent] = max(finish[m.agent], m.est) + m.expected_duration
         if finish[m.agent] <= m.deadline + 1e-9:
-            out.add(k)
-    return out
+            on_time.add(k)
+    return finish, on_time
 
 
 def serial_duration(problem, mask: int) -> list[float]:
-    """Per agent, the finish of its methods run one after another in order of earliest
-    start time, each waiting for its earliest start (the estimate ``generate`` uses
-    adds every method's earliest start time to its agent's sum instead)."""
-    finish = [0.0] * max(1, len(problem.agent_names))
-    for k in sorted(members(mask), key=lambda k: (problem.methods[k].est, k)):
-        m = problem.methods[k]
-        finish[m.agent] = max(finish[m.agent], m.est) + m.expected_duration
-    return finish
+    """Per agent, its finish in :func:`serial_run`."""
+    return serial_run(problem, mask)[0]
 
 
 def usable_quality(problem, node: int) -> float:
@@ -186,16 +183,14 @@ def traced_generate(problem, options, r_mask: int, dead: int, normalisers, rescu
             kept = {alts.masks.index(m) for m in out.masks}
             unenabled = sum(len(closed[i]) < len(members(alts.masks[i])) for i in kept)
             q = np.array([node_quality(problem, n, keep) for keep in closed])
-            again = ranking(AlternativeSet(alts.masks, q, alts.agent_duration, alts.cost), options)
-            closure_rank = min(int(np.flatnonzero(again == i)[0]) for i in holds(alts, part))
+            closure_rank = rank_in(AlternativeSet(alts.masks, q, alts.agent_duration, alts.cost), holds(alts, part))
             cap = usable_quality(problem, n)
-            again = ranking(AlternativeSet(alts.masks, np.minimum(alts.quality, cap), alts.agent_duration,
-                                           alts.cost), options)
-            usable_rank = min(int(np.flatnonzero(again == i)[0]) for i in holds(alts, part))
+            usable_rank = rank_in(AlternativeSet(alts.masks, np.minimum(alts.quality, cap), alts.agent_duration,
+                                                 alts.cost), holds(alts, part))
             serial = np.array([serial_duration(problem, m) for m in alts.masks]).reshape(len(alts), -1)
-            again = ranking(AlternativeSet(alts.masks, alts.quality, serial, alts.cost), options)
-            serial_rank = min(int(np.flatnonzero(again == i)[0]) for i in holds(alts, part))
-            q = np.array([node_quality(problem, n, on_time(problem, m) & closed[i]) for i, m in enumerate(alts.masks)])
+            serial_rank = rank_in(AlternativeSet(alts.masks, alts.quality, serial, alts.cost), holds(alts, part))
+            q = np.array([node_quality(problem, n, serial_run(problem, m)[1] & closed[i])
+                          for i, m in enumerate(alts.masks)])
             feasible_rank = rank_in(AlternativeSet(alts.masks, q, serial, alts.cost), holds(alts, part))
             g = np.array([fixed_goodness(*row(i), normalisers) for i in range(len(alts))])
             fixed = np.lexsort((np.array([float(m) for m in alts.masks]), -alts.quality, -g))
@@ -318,15 +313,15 @@ def classify(seed: int, s, rated, ref) -> Loss:
             then = (f"kept through its {wide.cuts} cut(s), root rank {got[0] + 1} of {len(wide.root)}" if got
                     else f"kept through its {wide.cuts} cut(s), still not at the root")
             return Loss(seed, ratio, "not generated",
-                        f"cut at {c.node} ({c.qaf}, after child {c.stage}; path {path(problem, c.node)}): part ranked"
-                        f" {c.rank + 1} of {c.candidates} (cap {NODE_CAP}); part {fmt(c.part)}, 50th kept"
-                        f" {fmt(c.line)}; why: {why(c)}; {c.unenabled} of the kept hold a method not enabled inside the set;"
-                        f" rank {c.closure_rank + 1} counting only enabled methods' quality; rank"
-                        f" {c.usable_rank + 1} with quality capped at {c.usable:.3g} (q_min ancestors); rank {c.serial_rank + 1}"
-                        f" with serial durations, {c.feasible_rank + 1} also counting only on-time enabled methods, {c.fixed_rank + 1}"
-                        f" rated with S's normalisers; the candidates' bestQ, maxD, maxC are"
-                        f" {', '.join(f'{x:.2g}' for x in c.scale)} x S's; {then}", fix="top K" if got and got[0] < K else "no",
-                        scale=c.scale)
+                        f"cut at {c.node} ({c.qaf}, after child {c.stage}; path {path(problem, c.node)}): part"
+                        f" ranked {c.rank + 1} of {c.candidates} (cap {NODE_CAP}); part {fmt(c.part)}, 50th kept"
+                        f" {fmt(c.line)}; why: {why(c)}; {c.unenabled} of the kept hold a method not enabled"
+                        f" inside the set; rank {c.closure_rank + 1} counting only enabled methods' quality; rank"
+                        f" {c.usable_rank + 1} with quality capped at {c.usable:.3g} (q_min ancestors); rank"
+                        f" {c.serial_rank + 1} with serial durations, {c.feasible_rank + 1} also counting only"
+                        f" on-time enabled methods, {c.fixed_rank + 1} rated with S's normalisers; the candidates'"
+                        f" bestQ, maxD, maxC are {', '.join(f'{x:.2g}' for x in c.scale)} x S's; {then}",
+                        fix="top K" if got and got[0] < K else "no", scale=c.scale)
         return Loss(seed, ratio, "not generated", f"part never formed at {trace.missing} (no cut)")
     rank = hits[0]
     ev, _ = order(problem, R)
