@@ -10,10 +10,9 @@ the optimum's method set R comes within 1%), is put in one of three causes:
 
 1. ``not generated``: no root alternative of ``generate(problem, options, node_cap=50,
    root_cap=None)`` reduces to R once :func:`taems.dtc.schedule.prepare` has dropped
-   what cannot earn. The generation is traced (the same steps as
-   :func:`taems.dtc.alternatives.generate`, checked to give the same root set) to
-   find the first capped cut after which no alternative holds R's part of the node
-   (R's methods under the children combined so far, plus only methods that
+   what cannot earn. The generation is watched through ``generate``'s ``cut`` hook
+   (checked to keep what it keeps unwatched) to find the first capped cut after
+   which no alternative holds R's part of the node (R's methods under the children combined so far, plus only methods that
    ``prepare`` would drop from R anyway); reported: the node, its QAF, how many
    candidates the cut rated and the part's rank there by the order-free estimate;
 2. ``ranked out``: generated, but ranked at or below the root's K = 10 by the
@@ -44,8 +43,7 @@ from dtc_reference import deterministic_structure, ordered_as_well  # noqa: E402
 
 from taems.dtc import schedule  # noqa: E402
 from taems.dtc.alternatives import (  # noqa: E402
-    AlternativeSet, _cross, _empty, _focus, _reestimate, _union, enabled_closure, generate, members,
-    method_estimates)
+    AlternativeSet, _focus, enabled_closure, generate, members, method_estimates)
 from taems.dtc.criteria import rate, resolve_criteria  # noqa: E402
 from taems.dtc.problem import compile_problem  # noqa: E402
 from taems.dtc.reference import fixed_goodness, normalisers_of, optimum  # noqa: E402
@@ -153,9 +151,7 @@ def traced_generate(problem, options, r_mask: int, dead: int, normalisers, rescu
     ``dead`` (methods ``prepare`` drops when added to R). With ``rescue`` a cut keeps
     the candidates holding the part besides its best ``node_cap``, so that the root
     rank R would get were every cut on its path widened for it can be read."""
-    A = len(problem.agent_names)
     trace = Trace()
-    memo: dict[int, AlternativeSet] = {}
     under_mask = [sum(1 << k for k in problem.under[n]) for n in range(len(problem.labels))]
 
     def rank_in(alts: AlternativeSet, idx: list[int]) -> int:
@@ -165,10 +161,18 @@ def traced_generate(problem, options, r_mask: int, dead: int, normalisers, rescu
     def holds(alts: AlternativeSet, part: int) -> list[int]:
         return [i for i, m in enumerate(alts.masks) if m & r_mask == part and not m & ~r_mask & ~dead]
 
-    def focus(n: int, stage: int, prefix: int, alts: AlternativeSet) -> AlternativeSet:
+    def focus(n: int, children: tuple[int, ...], alts: AlternativeSet, cap: int | None) -> AlternativeSet:
+        prefix = 0
+        for c in children:
+            prefix |= under_mask[c]
         part = r_mask & prefix
         alts = dedup(alts)
-        out = _focus(alts, NODE_CAP, options)
+        if cap is None:  # a task's last step: the part may be gone without a cut (an empty child)
+            if part and trace.cut is None and trace.missing is None and not holds(alts, part):
+                trace.missing = problem.labels[n]
+            return alts
+        stage = len(children)
+        out = _focus(alts, cap, options)
         if part and holds(alts, part) and not holds(out, part):
             trace.cuts += 1
             if rescue:
@@ -202,57 +206,7 @@ def traced_generate(problem, options, r_mask: int, dead: int, normalisers, rescu
                                   for v, x in zip((alts.quality, alts.duration, alts.cost), normalisers)))
         return out
 
-    def visit(n: int) -> AlternativeSet:
-        if n in memo:
-            return memo[n]
-        if problem.is_method[n]:
-            k = problem.method_of_node[n]
-            if k < 0:
-                out = _empty(A)
-            else:
-                q, d, c = method_estimates(problem, k)
-                dv = np.zeros((1, A))
-                dv[0, problem.methods[k].agent] = d
-                out = AlternativeSet((1 << k,), np.array([q]), dv, np.array([c]))
-            memo[n] = out
-            return out
-        qaf = problem.qaf[n]
-        kind = qafs.combination_kind(qaf)
-        children = problem.children[n]
-        kids = [visit(c).scaled(w) for c, w in zip(children, problem.child_weights[n])]
-        if kind == "one":
-            nonempty = [s for s in kids if len(s)]
-            out = _union(*nonempty) if nonempty else _empty(A)
-        elif kind == "and":
-            if not kids or any(len(s) == 0 for s in kids):
-                out = _empty(A)
-            else:
-                acc, prefix = kids[0], under_mask[children[0]]
-                for i, s in enumerate(kids[1:], start=1):
-                    prefix |= under_mask[children[i]]
-                    acc = focus(n, i + 1, prefix, _cross(qaf, acc, s))
-                out = acc
-        else:
-            pairs = [(s, c) for s, c in zip(kids, children) if len(s)]
-            if not pairs:
-                out = _empty(A)
-            else:
-                acc, prefix = pairs[0][0], under_mask[pairs[0][1]]
-                for i, (s, c) in enumerate(pairs[1:], start=1):
-                    prefix |= under_mask[c]
-                    acc = focus(n, i + 1, prefix, _union(acc, s, _cross(qaf, acc, s)))
-                out = acc
-        out = dedup(out)
-        part = r_mask & under_mask[n]
-        if part and trace.cut is None and trace.missing is None and not holds(out, part):
-            trace.missing = problem.labels[n]
-        memo[n] = out
-        return out
-
-    root = visit(problem.root_index)
-    if len(root) and problem.has_nles:
-        root = _reestimate(problem, root)
-    trace.root = root.take(ranking(root, options)) if len(root) else root
+    trace.root = generate(problem, options, node_cap=NODE_CAP, root_cap=None, cut=focus)
     return trace
 
 
@@ -300,7 +254,7 @@ def classify(seed: int, s, rated, ref) -> Loss:
                if k not in R and prepare(problem, R + (k,)).methods == R)
     trace = traced_generate(problem, options, r_mask, dead, normalisers_of(rated))
     check = generate(problem, options, node_cap=NODE_CAP, root_cap=None)
-    assert check.masks == trace.root.masks, "the traced generation differs from generate()"
+    assert check.masks == trace.root.masks, "watching the cuts changed what generate() keeps"
     root = trace.root
     ratio = rated[0].goodness / ref.goodness
     hits = holding(problem, root, R)

@@ -20,6 +20,8 @@ Sets are bitmasks over method indexes (Python ints), carried in numpy arrays.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -232,6 +234,7 @@ def generate(
     *,
     node_cap: int | None = 50,
     root_cap: int | None = 10,
+    cut: Callable[[int, tuple[int, ...], AlternativeSet, int | None], AlternativeSet] | None = None,
 ) -> AlternativeSet:
     """The focused alternatives of the root, best first by estimated rating.
 
@@ -244,6 +247,12 @@ def generate(
         Alternatives kept at each interior node where they multiply (None: all).
     root_cap : int or None
         Alternatives kept at the root (None: all).
+    cut : callable, optional
+        ``cut(node, children, candidates, cap)``, in place of every focusing step at
+        a task (``children``: the child nodes combined so far; ``cap``: ``node_cap``
+        after each fold, None for the task's final de-duplication); by default the
+        duplicates are dropped and the best ``cap`` kept. For tools that watch or
+        widen the focusing (benchmarks/dtc_focusing.py).
 
     Returns
     -------
@@ -253,6 +262,9 @@ def generate(
     options = options or CriteriaOptions()
     A = len(problem.agent_names)
     memo: dict[int, AlternativeSet] = {}
+    if cut is None:
+        def cut(node: int, children: tuple[int, ...], alts: AlternativeSet, cap: int | None) -> AlternativeSet:
+            return _focus(alts, cap, options)
 
     def visit(n: int) -> AlternativeSet:
         got = memo.get(n)
@@ -271,7 +283,8 @@ def generate(
             return out
         qaf = problem.qaf[n]
         kind = qafs.combination_kind(qaf)
-        kids = [visit(c).scaled(w) for c, w in zip(problem.children[n], problem.child_weights[n])]
+        children = problem.children[n]
+        kids = [visit(c).scaled(w) for c, w in zip(children, problem.child_weights[n])]
         if kind == "one":
             nonempty = [s for s in kids if len(s)]
             out = _union(*nonempty) if nonempty else _empty(A)
@@ -280,19 +293,19 @@ def generate(
                 out = _empty(A)
             else:
                 acc = kids[0]
-                for s in kids[1:]:
-                    acc = _focus(_cross(qaf, acc, s), node_cap, options)
+                for i, s in enumerate(kids[1:], start=2):
+                    acc = cut(n, children[:i], _cross(qaf, acc, s), node_cap)
                 out = acc
         else:
-            nonempty = [s for s in kids if len(s)]
-            if not nonempty:
+            pairs = [(c, s) for c, s in zip(children, kids) if len(s)]
+            if not pairs:
                 out = _empty(A)
             else:
-                acc = nonempty[0]
-                for s in nonempty[1:]:
-                    acc = _focus(_union(acc, s, _cross(qaf, acc, s)), node_cap, options)
+                acc = pairs[0][1]
+                for i, (_, s) in enumerate(pairs[1:], start=2):
+                    acc = cut(n, tuple(c for c, _ in pairs[:i]), _union(acc, s, _cross(qaf, acc, s)), node_cap)
                 out = acc
-        out = _focus(out, None, options)  # dedup only
+        out = cut(n, children, out, None)  # dedup only
         memo[n] = out
         return out
 

@@ -1230,16 +1230,19 @@ def _never_instant(problem: Problem, methods: Sequence[int]) -> bool:
     is seen by another method deciding at t (an NLE or enables source is read only
     once it has finished, a disabler once active), so events at the same time can be
     carried out in any order with the same result."""
-    for k in methods:
-        m = problem.methods[k]
-        low = float(min(d.values.min() for d in m.duration)) if m.duration else 0.0
-        for e in m.effects:
-            # a factor is linear in the source's ratio (0..1): its extremes are at the ends
-            powers = (e.duration_power.min_value(), e.duration_power.max_value())
-            low *= max(0.0, min(nles.factors(e.kind, ratio=r, duration_power=x)[1] for r in (0.0, 1.0) for x in powers))
-        if not low > 1e-6:
-            return False
-    return True
+    return all(shortest_duration(problem, k) > 1e-6 for k in methods)
+
+
+def shortest_duration(problem: Problem, k: int) -> float:
+    """The shortest duration method ``k`` can take: the least value of its duration
+    supports, scaled by the smallest factor each of its facilitates/hinders can give
+    (a factor is linear in the source's ratio, 0..1, so its extremes are at the ends)."""
+    m = problem.methods[k]
+    low = float(min(d.values.min() for d in m.duration)) if m.duration else 0.0
+    for e in m.effects:
+        powers = (e.duration_power.min_value(), e.duration_power.max_value())
+        low *= max(0.0, min(nles.factors(e.kind, ratio=r, duration_power=x)[1] for r in (0.0, 1.0) for x in powers))
+    return low
 
 
 def _releasing_first(step: _Step, size_of: NDArray[np.int64], mp: _MergePlan, ptr: NDArray[np.int64]) -> None:

@@ -60,14 +60,20 @@ That is a heuristic reference, not an optimum.
 
 Examples
 --------
+A fast, cheap method against a better, slower one under a ``q_max``: the optimum
+under the yardstick of the scheduler's rated set is the scheduler's own top.
+
+>>> from taems.dtc import schedule
 >>> from taems.model import Method, Outcome, Task, TaskStructure
->>> s = TaskStructure(forms=(
-...     Task("T", qaf="q_sum", subtasks=("a", "b")),
-...     Method("a", agent="A", outcomes=(Outcome.certain(quality=4, duration=2),)),
-...     Method("b", agent="A", outcomes=(Outcome.certain(quality=6, duration=3),))))
->>> best = optimum(s, normalisers=(10.0, 5.0, 0.0))
->>> sorted(best.sequences[0]), round(best.goodness, 3), best.optimal
-(['a', 'b'], 0.7, True)
+>>> s = TaskStructure(forms=(Task("T", qaf="q_max", subtasks=("fast", "good")),
+...     Method("fast", agent="A", outcomes=(Outcome.certain(quality=5, duration=1, cost=1),)),
+...     Method("good", agent="A", outcomes=(Outcome.certain(quality=8, duration=6, cost=2),))))
+>>> rated = schedule(s)
+>>> normalisers_of(rated)
+(8.0, 6.0, 2.0)
+>>> best = optimum(s, normalisers=normalisers_of(rated))
+>>> best.sequences, round(best.goodness, 3), round(rated[0].goodness, 3), best.optimal
+((('fast',),), 0.675, 0.675, True)
 """
 
 from __future__ import annotations

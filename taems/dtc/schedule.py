@@ -43,7 +43,6 @@ from numpy.typing import NDArray
 from taems.dtc import engine
 from taems.dtc.problem import Problem
 from taems.dtc.propagate import propagate
-from taems.model import qaf as qafs
 from taems.model.distribution import DEFAULT_MAX_POINTS, Distribution
 
 __all__ = ["Evaluation", "evaluate", "order", "refine", "all_orders", "ENUM_LIMIT", "FINAL_ENUM_LIMIT", "plan_methods", "prepare", "settle", "may_earn", "earliest_quality"]
@@ -612,8 +611,6 @@ def _earn_info(problem: Problem) -> _EarnInfo:
     got = problem.memo.get("earn-info")
     if got is not None:
         return got
-    from taems.model import nle as nles
-
     order_: list[int] = []
     seen: set[int] = set()
     stack = [(problem.root_index, False)]
@@ -627,17 +624,10 @@ def _earn_info(problem: Problem) -> _EarnInfo:
         seen.add(n)
         stack.append((n, True))
         stack.extend((c, False) for c in reversed(problem.children[n]) if c not in seen)
-    shortest = []
-    for m in problem.methods:
-        low = float(min(d.values.min() for d in m.duration)) if m.duration else 0.0
-        for e in m.effects:  # a factor is linear in the source's ratio (0..1): extremes at the ends
-            powers = (e.duration_power.min_value(), e.duration_power.max_value())
-            low *= max(0.0, min(nles.factors(e.kind, ratio=r, duration_power=x)[1] for r in (0.0, 1.0) for x in powers))
-        shortest.append(low)
     info = _EarnInfo(
         tuple(order_),
         tuple(m.max_quality > 0 for m in problem.methods),
-        tuple(shortest),
+        tuple(engine.shortest_duration(problem, k) for k in range(len(problem.methods))),
         tuple(tuple((g.source, g.delay.min_value()) for g in m.gates if g.kind == "enables") for m in problem.methods),
     )
     problem.memo["earn-info"] = info

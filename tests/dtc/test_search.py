@@ -155,3 +155,30 @@ def test_the_order_free_estimate_counts_facilitation_from_inside_the_set() -> No
     # every plan of the focused S used to earn at most 3.0
     s56 = benchmark_structure(np.random.default_rng(30_056), 30)
     assert max(x.expected_quality for x in schedule(s56)) >= 3.75 - 1e-9
+
+
+def test_generate_cut_hook_sees_every_focusing_step_and_can_widen_it():
+    from taems.dtc.alternatives import _focus, generate
+    from taems.dtc.types import CriteriaOptions
+
+    p = compile_problem(random_structure(np.random.default_rng(5), 14, qafs=("q_sum", "q_max", "q_min")))
+    calls: list[tuple[int, tuple[int, ...], int, int | None]] = []
+
+    def watch(node, children, alts, cap):
+        calls.append((node, children, len(alts), cap))
+        return _focus(alts, cap, CriteriaOptions())
+
+    plain = generate(p, node_cap=5, root_cap=None)
+    watched = generate(p, node_cap=5, root_cap=None, cut=watch)
+    assert watched.masks == plain.masks
+    tasks = [n for n in range(len(p.labels)) if not p.is_method[n]]
+    # every task ends in one de-duplication step over all its children
+    assert sorted(n for n, kids, _, cap in calls if cap is None) == sorted(tasks)
+    assert all(kids == p.children[n] for n, kids, _, cap in calls if cap is None)
+    capped = [(n, kids, size) for n, kids, size, cap in calls if cap == 5]
+    assert capped and any(size > 5 for _, _, size in capped)  # this structure is focused somewhere
+    assert all(set(kids) <= set(p.children[n]) and len(kids) >= 2 for n, kids, _ in capped)
+
+    assert len(calls) == len(tasks) + len(capped)
+    wide = generate(p, node_cap=5, root_cap=None, cut=lambda n, kids, alts, cap: _focus(alts, None, CriteriaOptions()))
+    assert set(wide.masks) == set(generate(p, node_cap=None, root_cap=None).masks) > set(plain.masks)
