@@ -27,12 +27,10 @@ from taems.model import qaf as qafs
 from taems.model.distribution import DEFAULT_MAX_POINTS, Distribution
 from taems.model.structure import TaskStructure
 
-__all__ = ["schedule", "rate_schedules", "diagnose", "MAX_CHUNKS", "ROOT_TRIES"]
+__all__ = ["schedule", "rate_schedules", "diagnose", "ROOT_TRIES"]
 
-#: On the fast path (single-method alternatives): when none of the K best earns
-#: quality, up to this many groups of K (in estimated order) are tried.
-MAX_CHUNKS = 2
-#: Groups of K root alternatives (best estimated first) tried until one earns quality.
+#: Groups of K root alternatives (best estimated first) tried until one earns quality,
+#: on the search and on the fast path of single-method alternatives alike.
 ROOT_TRIES = 2
 
 
@@ -357,7 +355,7 @@ def _fast_singletons(
     # no method (one that cannot make its deadline from its earliest start, or earns 0
     # in every outcome, is dropped); should none of them earn, the next K are tried
     K = n if k is None else max(1, k)
-    for lo in range(0, min(n, K * MAX_CHUNKS), K):
+    for lo in range(0, min(n, K * ROOT_TRIES), K):
         chosen = [i for i in idx[lo : lo + K]
                   if ms[i].max_quality > 0 and ms[i].est + ms[i].min_duration <= ms[i].deadline + 1e-9]
         if chosen and max(eq[i] for i in chosen) > 0:
