@@ -25,46 +25,61 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from taems.dtc.criteria import rate
-from taems.dtc.problem import Problem
+from taems.dtc.problem import MethodInfo, Problem
 from taems.dtc.types import CriteriaOptions
 from taems.model import nle as nles
 from taems.model import qaf as qafs
 
-__all__ = ["AlternativeSet", "generate", "method_estimates", "members", "estimate", "enabled_closure"]
+__all__ = ["AlternativeSet", "generate", "method_estimates", "members", "estimate", "enabled_closure", "dedup", "union",
+           "ranking"]
 
 
 @dataclass(frozen=True)
 class AlternativeSet:
     """Alternatives of one node: ``masks[i]`` (bitmask of method indexes) with its
-    estimated expected quality ``quality[i]``, per-agent duration sums
-    ``agent_duration[i]`` and cost ``cost[i]``."""
+    estimated expected quality ``quality[i]``, per-agent sums of expected durations
+    ``agent_duration[i]`` and cost ``cost[i]``; ``agent_release[i]`` is each agent's
+    earliest start time among its methods (inf: none) and ``agent_end[i]`` its
+    largest earliest start plus duration (0: none)."""
 
     masks: tuple[int, ...]
     quality: NDArray[np.float64]
     agent_duration: NDArray[np.float64]  # (n, A)
     cost: NDArray[np.float64]
+    agent_release: NDArray[np.float64]  # (n, A)
+    agent_end: NDArray[np.float64]  # (n, A)
 
     def __len__(self) -> int:
         return len(self.masks)
 
     @property
     def duration(self) -> NDArray[np.float64]:
-        if self.agent_duration.shape[1] == 0:
-            return np.zeros(len(self.masks))
-        return self.agent_duration.max(axis=1)
+        """Estimated makespan: per agent, its methods run back to back from the
+        earliest start among them, no method finishing before its own earliest
+        start plus duration (a lower bound on an earliest-start serial run)."""
+        return _makespan(self.agent_duration, self.agent_release, self.agent_end)
 
     def take(self, idx: NDArray[np.int64]) -> "AlternativeSet":
         return AlternativeSet(
-            tuple(self.masks[i] for i in idx), self.quality[idx], self.agent_duration[idx], self.cost[idx]
+            tuple(self.masks[i] for i in idx), self.quality[idx], self.agent_duration[idx], self.cost[idx],
+            self.agent_release[idx], self.agent_end[idx],
         )
 
     def scaled(self, weight: float) -> "AlternativeSet":
         if weight == 1.0:
             return self
-        return AlternativeSet(self.masks, self.quality * weight, self.agent_duration, self.cost)
+        return AlternativeSet(self.masks, self.quality * weight, self.agent_duration, self.cost,
+                              self.agent_release, self.agent_end)
+
+
+def _makespan(total: NDArray[np.float64], release: NDArray[np.float64], end: NDArray[np.float64]) -> NDArray[np.float64]:
+    if total.shape[1] == 0:
+        return np.zeros(total.shape[0])
+    run = np.where(np.isfinite(release), release + total, 0.0)
+    return np.maximum(run, end).max(axis=1)
 
 
 def members(mask: int) -> tuple[int, ...]:
@@ -113,19 +128,25 @@ def enabled_closure(problem: Problem, methods: set[int]) -> set[int]:
 
 
 def estimate(problem: Problem, methods: set[int]) -> tuple[float, NDArray[np.float64], float]:
-    """Order-free estimates of a method set: expected quality by the QAFs on expected
-    values (methods that cannot be enabled from inside the set count 0), per-agent
-    duration sums, total cost. A facilitates from inside the set is taken as felt
-    (the ordering runs facilitators first where it can), at the source's estimated
-    quality ratio and the powers' means; a hinders is taken as avoided (hindered
-    methods first)."""
+    """Estimates of a method set without ordering it: expected quality by the QAFs on
+    expected values, per-agent finish times, total cost.
+
+    Methods that cannot be enabled from inside the set count 0. Each agent runs its
+    methods one at a time in the better (more quality, then sooner) of two serial
+    runs: by deadline, waiting for earliest starts; and, whenever the agent is
+    free, the ready method with the earliest deadline. A method counts only the
+    outcomes that meet its deadline from where it starts; one that can no longer
+    earn is not run (nor paid for). A facilitates from inside the set is taken as
+    felt (the ordering runs facilitators first where it can), at the source's
+    estimated quality ratio and the powers' means; a hinders is taken as avoided
+    (hindered methods first)."""
     keep = enabled_closure(problem, methods)
     A = len(problem.agent_names)
-    dv = np.zeros(A)
     cost = 0.0
-    qm: dict[int, float] = {}
-    for k in keep:
-        qm[k], _, _ = method_estimates(problem, k)
+    base = _base_quality(problem)
+    qm: dict[int, float] = {k: base[k] for k in keep}
+    keep_mask = sum(1 << k for k in keep)
+    under_mask = problem.under_mask
     memo: dict[int, float] = {}
 
     def visit(n: int) -> float:
@@ -133,64 +154,262 @@ def estimate(problem: Problem, methods: set[int]) -> tuple[float, NDArray[np.flo
             return memo[n]
         if problem.is_method[n]:
             v = qm.get(problem.method_of_node[n], 0.0)
-        elif not keep.intersection(problem.under[n]):
+        elif not keep_mask & under_mask[n]:
             v = 0.0
         else:
             kids = problem.children[n]
             vals = [w * visit(c) for c, w in zip(kids, problem.child_weights[n])]
-            ran = [bool(set(problem.under[c]) & keep) for c in kids]
+            ran = [bool(under_mask[c] & keep_mask) for c in kids]
             v = float(qafs.accumulate(problem.qaf[n], vals, executed=ran)) if kids else 0.0
         memo[n] = v
         return v
 
-    boosted = dict(qm)
+    factors: dict[int, tuple[float, float, float]] = {}
     for k in keep:
-        m = problem.methods[k]
-        q, d, c = qm[k], m.est + m.expected_duration, m.expected_cost
-        for e in m.effects:
-            if e.kind != "facilitates" or not (set(problem.under[e.source]) & keep) - {k}:
+        fq_all = fd_all = fc_all = 1.0
+        for e in problem.methods[k].effects:
+            if e.kind != "facilitates" or not under_mask[e.source] & keep_mask & ~(1 << k):
                 continue
             # the source's estimate before any facilitation (no cycles)
             top = problem.max_quality[e.source]
             r = min(1.0, visit(e.source) / top) if top > 0 else 0.0
             fq, fd, fc = nles.factors("facilitates", ratio=r, quality_power=e.quality_power.expected(),
                                       duration_power=e.duration_power.expected(), cost_power=e.cost_power.expected())
-            q, d, c = q * fq, m.est + (d - m.est) * fd, c * fc
-        boosted[k] = q
-        dv[m.agent] += d
+            fq_all, fd_all, fc_all = fq_all * fq, fd_all * fd, fc_all * fc
+        factors[k] = (fq_all, fd_all, fc_all)
+    # each agent's methods one after another, in the better (more quality, then
+    # sooner) of two runs: by deadline, waiting for earliest starts; and whenever
+    # the agent is free, the ready method with the earliest deadline. A method that
+    # can no longer earn by its deadline is not run.
+    runs: dict[int, list[int]] = {}
+    for k in sorted(keep):
+        runs.setdefault(problem.methods[k].agent, []).append(k)
+    finish = np.zeros(A)
+    boosted = dict(qm)
+    for a, ks in runs.items():
+        best = max((_serial(problem, ks, qm, factors, ready) for ready in (False, True)),
+                   key=lambda r: (r[0], -r[1]))
+        _, finish[a], c, got = best
         cost += c
+        boosted.update(got)
     if boosted != qm:
         qm.update(boosted)
         memo.clear()
-    return visit(problem.root_index), dv, cost
+    return visit(problem.root_index), finish, cost
+
+
+def _serial(problem: Problem, ks: list[int], qm: dict[int, float], factors: dict[int, tuple[float, float, float]],
+            ready: bool) -> tuple[float, float, float, dict[int, float]]:
+    """One agent's methods run one at a time: (quality earned, finish, cost, each
+    method's quality). ``ready``: whenever the agent is free, the ready method with
+    the earliest deadline (the agent waits only when none is ready); else by deadline."""
+    ms = problem.methods
+    pending = sorted(ks, key=lambda j: (ms[j].deadline, ms[j].est, j))
+    t = total = cost = 0.0
+    got: dict[int, float] = {}
+    while pending:
+        if ready:
+            now = [j for j in pending if ms[j].est <= t + 1e-12]
+            k = now[0] if now else min(pending, key=lambda j: (ms[j].est, ms[j].deadline, j))
+        else:
+            k = pending[0]
+        pending.remove(k)
+        m = ms[k]
+        fq, fd, fc = factors[k]
+        begin = max(t, m.est)
+        q = qm[k] if begin == m.est and fd == 1.0 else _quality_from(problem, k, begin, fd)
+        if q <= 0.0 < qm[k]:
+            got[k] = 0.0
+            continue
+        got[k] = q * fq
+        total += q * fq
+        t = begin + m.expected_duration * fd
+        cost += m.expected_cost * fc
+    return total, t, cost, got
+
+
+def _memo(problem: Problem) -> dict:
+    """Per-problem memo of the estimates (kept beside ``functools.cached_property``'s
+    entries in the frozen problem's ``__dict__``, so it lives as long as the problem)."""
+    return problem.__dict__.setdefault("_estimate_memo", {})
+
+
+def _base_quality(problem: Problem) -> tuple[float, ...]:
+    """:func:`method_estimates`' quality of every method."""
+    memo = _memo(problem)
+    got = memo.get("base")
+    if got is None:
+        got = memo["base"] = tuple(method_estimates(problem, k)[0] for k in range(len(problem.methods)))
+    return got
+
+
+def _quality_from(problem: Problem, k: int, begin: float, fd: float) -> float:
+    """Expected quality of method ``k`` started at ``begin`` with durations scaled by
+    ``fd``: only outcomes that meet the deadline count."""
+    memo = _memo(problem)
+    key = (k, begin, fd)
+    got = memo.get(key)
+    if got is None:
+        got = memo[key] = _meet_quality(problem.methods[k], begin, fd)
+    return got
+
+
+def _meet_quality(m: MethodInfo, begin: float, fd: float) -> float:
+    if m.deadline == np.inf:
+        return sum(w * qd.expected() for w, qd in zip(m.densities, m.quality))
+    room = m.deadline - begin
+    if fd <= 0.0:
+        meet = [1.0 if room >= 0 else 0.0] * len(m.densities)
+    else:
+        meet = [dd.cdf(room / fd) for dd in m.duration]
+    return sum(w * qd.expected() * p for w, qd, p in zip(m.densities, m.quality, meet))
 
 
 def _reestimate(problem: Problem, alts: AlternativeSet) -> AlternativeSet:
     rows = [estimate(problem, set(members(m))) for m in alts.masks]
+    finish = np.array([r[1] for r in rows]).reshape(len(rows), -1)
     return AlternativeSet(
         alts.masks,
         np.array([r[0] for r in rows]),
-        np.array([r[1] for r in rows]).reshape(len(rows), -1),
+        finish,
         np.array([r[2] for r in rows]),
+        np.zeros_like(finish),
+        finish,
     )
 
 
-def _focus(alts: AlternativeSet, cap: int | None, options: CriteriaOptions) -> AlternativeSet:
-    """Drop duplicate sets, then keep the best ``cap`` by rating (ties: smaller mask)."""
-    n = len(alts)
-    if n == 0:
+def ranking(alts: AlternativeSet, options: CriteriaOptions,
+            against: tuple[ArrayLike, ArrayLike, ArrayLike] | None = None) -> NDArray[np.intp]:
+    """Indexes of ``alts``, best rated first (relative to ``alts``, or to ``against``);
+    ties: higher estimated quality, then the smaller mask."""
+    g = rate(alts.quality, alts.duration, alts.cost, options, against=against)
+    return np.lexsort((np.array([float(m) for m in alts.masks]), -alts.quality, -g))
+
+
+def dedup(alts: AlternativeSet) -> AlternativeSet:
+    """``alts`` without repeated method sets (the first of each kept, in order)."""
+    if len(alts) > 1:
+        _, first = np.unique(np.array(alts.masks, dtype=object), return_index=True)
+        if first.size < len(alts):
+            return alts.take(np.sort(first))
+    return alts
+
+
+def _focus(
+    alts: AlternativeSet,
+    cap: int | None,
+    options: CriteriaOptions,
+    against: tuple[ArrayLike, ArrayLike, ArrayLike] | None = None,
+    context: "_Context | None" = None,
+    node: int = -1,
+    children: tuple[int, ...] = (),
+) -> AlternativeSet:
+    """Drop duplicate sets, then keep the best ``cap`` by rating (ties: smaller mask):
+    relative to the set itself, or to ``against``; with a ``context``, rated by what
+    each would make of the root (:class:`_Context`)."""
+    alts = dedup(alts)
+    if cap is None or len(alts) <= cap:
         return alts
-    if n > 1:
-        masks = np.array(alts.masks, dtype=object)
-        _, first = np.unique(masks, return_index=True)
-        if first.size < n:
-            alts = alts.take(np.sort(first))
-            n = len(alts)
-    if cap is None or n <= cap:
-        return alts
-    g = rate(alts.quality, alts.duration, alts.cost, options)
-    order = np.lexsort((np.array([float(m) for m in alts.masks]), -alts.quality, -g))
+    if context is not None and node >= 0:
+        q, d, c = context.at_root(node, children, alts)
+        g = rate(q, d, c, options, against=against)
+        order = np.lexsort((np.array([float(m) for m in alts.masks]), -alts.quality, -g))
+    else:
+        order = ranking(alts, options, against)
     return alts.take(np.sort(order[:cap]))
+
+
+class _Context:
+    """Rates a node's candidates by what they would make of the root in the company
+    of one root alternative, the *context*: the candidate takes the place of the
+    context's methods under the children folded so far (and of the context's other
+    branch at each ``q_exactly_one`` above), the rest of the context stays, and the
+    qualities pass up the QAFs (a ``q_min`` above caps what a part is worth)."""
+
+    def __init__(self, problem: Problem, mask: int) -> None:
+        self.problem = problem
+        self.mask = mask
+        n_nodes = len(problem.labels)
+        self.under_mask = problem.under_mask
+        self.parent: dict[int, int] = {c: n for n in range(n_nodes) for c in problem.children[n]}
+        ctx = set(members(mask))
+        self.quality: dict[int, float] = {}
+
+        def visit(n: int) -> float:
+            if problem.is_method[n]:
+                k = problem.method_of_node[n]
+                v = method_estimates(problem, k)[0] if k in ctx else 0.0
+            else:
+                kids = problem.children[n]
+                vals = [w * visit(c) for c, w in zip(kids, problem.child_weights[n])]
+                ran = [bool(self.under_mask[c] & mask) for c in kids]
+                v = float(qafs.accumulate(problem.qaf[n], vals, executed=ran)) if kids and any(ran) else 0.0
+            self.quality[n] = v
+            return v
+
+        visit(problem.root_index)
+        self._memo: dict[tuple[int, int], tuple] = {}
+
+    def _profile(self, mask: int) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]:
+        A = len(self.problem.agent_names)
+        total, rel, end, cost = np.zeros(A), np.full(A, np.inf), np.zeros(A), 0.0
+        for k in members(mask):
+            m = self.problem.methods[k]
+            total[m.agent] += m.expected_duration
+            rel[m.agent] = min(rel[m.agent], m.est)
+            end[m.agent] = max(end[m.agent], m.est + m.expected_duration)
+            cost += m.expected_cost
+        return total, rel, end, cost
+
+    def _plan(self, node: int, children: tuple[int, ...]) -> tuple:
+        key = (node, len(children))
+        got = self._memo.get(key)
+        if got is not None:
+            return got
+        p = self.problem
+        replaced = 0
+        for c in children:
+            replaced |= self.under_mask[c]
+        steps = []  # (qaf, weight of the chain child, the siblings' combined quality or None)
+        rest = [(c, w) for c, w in zip(p.children[node], p.child_weights[node]) if c not in children]
+        steps.append((p.qaf[node], 1.0, self._siblings(p.qaf[node], rest)))
+        b = node
+        while b in self.parent:
+            a = self.parent[b]
+            kids = p.children[a]
+            wb = p.child_weights[a][kids.index(b)]
+            if qafs.combination_kind(p.qaf[a]) == "one":
+                replaced |= self.under_mask[a]  # the context's branch here gives way
+                steps.append(("", wb, None))
+            else:
+                sib = [(c, w) for c, w in zip(kids, p.child_weights[a]) if c != b]
+                steps.append((p.qaf[a], wb, self._siblings(p.qaf[a], sib)))
+            b = a
+        got = (tuple(steps), self._profile(self.mask & ~replaced))
+        self._memo[key] = got
+        return got
+
+    def _siblings(self, qaf: str, sib: list[tuple[int, float]]) -> float | None:
+        vals = [w * self.quality[c] for c, w in sib if self.under_mask[c] & self.mask]
+        if not vals:
+            return None
+        acc = np.array(vals[0])
+        for v in vals[1:]:
+            acc = _pair_quality(qaf, acc, np.array(v))
+        return float(acc)
+
+    def at_root(self, node: int, children: tuple[int, ...], alts: AlternativeSet
+                ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """Estimated root (quality, duration, cost) of each of ``alts``, candidates of
+        ``node`` over its first ``len(children)`` children, in the context."""
+        (steps, (total, rel, end, cost)) = self._plan(node, children)
+        q = alts.quality
+        for qaf, w, sib in steps:
+            q = q * w
+            if sib is not None and qaf:
+                q = _pair_quality(qaf, q, np.full_like(q, sib))
+        d = _makespan(alts.agent_duration + total, np.minimum(alts.agent_release, rel), np.maximum(alts.agent_end, end))
+        return q, d, alts.cost + cost
 
 
 def _pair_quality(qaf: str, a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -208,11 +427,13 @@ def _cross(qaf: str, x: AlternativeSet, y: AlternativeSet) -> AlternativeSet:
     q = _pair_quality(qaf, x.quality[:, None], y.quality[None, :]).ravel()
     d = (x.agent_duration[:, None, :] + y.agent_duration[None, :, :]).reshape(na * nb, -1)
     c = (x.cost[:, None] + y.cost[None, :]).ravel()
+    r = np.minimum(x.agent_release[:, None, :], y.agent_release[None, :, :]).reshape(na * nb, -1)
+    e = np.maximum(x.agent_end[:, None, :], y.agent_end[None, :, :]).reshape(na * nb, -1)
     masks = tuple(ma | mb for ma in x.masks for mb in y.masks)
-    return AlternativeSet(masks, q, d, c)
+    return AlternativeSet(masks, q, d, c, r, e)
 
 
-def _union(*sets: AlternativeSet) -> AlternativeSet:
+def union(*sets: AlternativeSet) -> AlternativeSet:
     sets = tuple(s for s in sets if len(s))
     if not sets:
         raise ValueError("empty union")
@@ -221,11 +442,14 @@ def _union(*sets: AlternativeSet) -> AlternativeSet:
         np.concatenate([s.quality for s in sets]),
         np.concatenate([s.agent_duration for s in sets]),
         np.concatenate([s.cost for s in sets]),
+        np.concatenate([s.agent_release for s in sets]),
+        np.concatenate([s.agent_end for s in sets]),
     )
 
 
 def _empty(n_agents: int) -> AlternativeSet:
-    return AlternativeSet((), np.zeros(0), np.zeros((0, n_agents)), np.zeros(0))
+    return AlternativeSet((), np.zeros(0), np.zeros((0, n_agents)), np.zeros(0), np.zeros((0, n_agents)),
+                          np.zeros((0, n_agents)))
 
 
 def generate(
@@ -235,6 +459,10 @@ def generate(
     node_cap: int | None = 50,
     root_cap: int | None = 10,
     cut: Callable[[int, tuple[int, ...], AlternativeSet, int | None], AlternativeSet] | None = None,
+    against: tuple[ArrayLike, ArrayLike, ArrayLike] | None = None,
+    context: int | None = None,
+    screen: int | None = None,
+    root_node_cap: int | None = None,
 ) -> AlternativeSet:
     """The focused alternatives of the root, best first by estimated rating.
 
@@ -253,18 +481,33 @@ def generate(
         after each fold, None for the task's final de-duplication); by default the
         duplicates are dropped and the best ``cap`` kept. For tools that watch or
         widen the focusing (benchmarks/dtc_focusing.py).
+    against : (quality, duration, cost) arrays, optional
+        Rate every cut and the root against this set's largest values (the
+        yardstick of :func:`taems.dtc.criteria.rate`) instead of each set's own.
+    context : int, optional
+        A root alternative (bitmask): each cut rates its candidates by the root
+        they would make in its place (quality up the QAFs, the rest's durations
+        and cost added).
+    screen : int, optional
+        Only the best this many root alternatives by the order-free estimates are
+        estimated again knowing deadlines (:func:`estimate`) and returned.
+    root_node_cap : int, optional
+        The cap at the root's own folds (default ``node_cap``).
 
     Returns
     -------
     AlternativeSet
-        Sorted best first (rating relative to the root's whole set, ties by mask).
+        Sorted best first (rating relative to the root's whole set, or ``against``;
+        ties by mask). Where the structure has NLEs or deadlines the root's
+        alternatives carry :func:`estimate`'s estimates.
     """
     options = options or CriteriaOptions()
     A = len(problem.agent_names)
     memo: dict[int, AlternativeSet] = {}
+    ctx = None if context is None else _Context(problem, context)
     if cut is None:
         def cut(node: int, children: tuple[int, ...], alts: AlternativeSet, cap: int | None) -> AlternativeSet:
-            return _focus(alts, cap, options)
+            return _focus(alts, cap, options, against, ctx, node, children)
 
     def visit(n: int) -> AlternativeSet:
         got = memo.get(n)
@@ -276,25 +519,27 @@ def generate(
                 out = _empty(A)
             else:
                 q, d, c = method_estimates(problem, k)
-                dv = np.zeros((1, A))
-                dv[0, problem.methods[k].agent] = d
-                out = AlternativeSet((1 << k,), np.array([q]), dv, np.array([c]))
+                m = problem.methods[k]
+                dv, rel, end = np.zeros((1, A)), np.full((1, A), np.inf), np.zeros((1, A))
+                dv[0, m.agent], rel[0, m.agent], end[0, m.agent] = d - m.est, m.est, d
+                out = AlternativeSet((1 << k,), np.array([q]), dv, np.array([c]), rel, end)
             memo[n] = out
             return out
         qaf = problem.qaf[n]
         kind = qafs.combination_kind(qaf)
         children = problem.children[n]
+        cap_here = root_node_cap if n == problem.root_index and root_node_cap is not None else node_cap
         kids = [visit(c).scaled(w) for c, w in zip(children, problem.child_weights[n])]
         if kind == "one":
             nonempty = [s for s in kids if len(s)]
-            out = _union(*nonempty) if nonempty else _empty(A)
+            out = union(*nonempty) if nonempty else _empty(A)
         elif kind == "and":
             if not kids or any(len(s) == 0 for s in kids):
                 out = _empty(A)
             else:
                 acc = kids[0]
                 for i, s in enumerate(kids[1:], start=2):
-                    acc = cut(n, children[:i], _cross(qaf, acc, s), node_cap)
+                    acc = cut(n, children[:i], _cross(qaf, acc, s), cap_here)
                 out = acc
         else:
             pairs = [(c, s) for c, s in zip(children, kids) if len(s)]
@@ -303,7 +548,7 @@ def generate(
             else:
                 acc = pairs[0][1]
                 for i, (_, s) in enumerate(pairs[1:], start=2):
-                    acc = cut(n, tuple(c for c, _ in pairs[:i]), _union(acc, s, _cross(qaf, acc, s)), node_cap)
+                    acc = cut(n, tuple(c for c, _ in pairs[:i]), union(acc, s, _cross(qaf, acc, s)), cap_here)
                 out = acc
         out = cut(n, children, out, None)  # dedup only
         memo[n] = out
@@ -312,10 +557,11 @@ def generate(
     root = visit(problem.root_index)
     if len(root) == 0:
         return root
-    if problem.has_nles:
+    if screen is not None and len(root) > screen:
+        root = root.take(ranking(root, options, against)[:screen])
+    if problem.has_nles or any(m.deadline < np.inf for m in problem.methods):
         root = _reestimate(problem, root)
-    g = rate(root.quality, root.duration, root.cost, options)
-    order = np.lexsort((np.array([float(m) for m in root.masks]), -root.quality, -g))
+    order = ranking(root, options, against)
     if root_cap is not None:
         order = order[:root_cap]
     return root.take(order)

@@ -112,21 +112,23 @@ def _apply(base: CriteriaOptions, values: Mapping[str, Any]) -> CriteriaOptions:
     return replace(base, **changes)
 
 
-def _normalise_high(x: NDArray[np.float64], how: str) -> NDArray[np.float64]:
+def _normalise_high(x: NDArray[np.float64], how: str, ref: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
     """Higher is better: x / max, or (x - min) / (max - min); 1 where the denominator is 0."""
     if x.size == 0:
         return x
-    hi, lo = float(x.max()), float(x.min())
+    r = x if ref is None else ref
+    hi, lo = float(r.max()), float(r.min())
     if how == "max":
         return np.ones_like(x) if hi == 0 else x / hi
     return np.ones_like(x) if hi == lo else (x - lo) / (hi - lo)
 
 
-def _normalise_low(x: NDArray[np.float64], how: str) -> NDArray[np.float64]:
+def _normalise_low(x: NDArray[np.float64], how: str, ref: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
     """Lower is better: (max - x) / max, or (max - x) / (max - min)."""
     if x.size == 0:
         return x
-    hi, lo = float(x.max()), float(x.min())
+    r = x if ref is None else ref
+    hi, lo = float(r.max()), float(r.min())
     if how == "max":
         return np.ones_like(x) if hi == 0 else (hi - x) / hi
     return np.ones_like(x) if hi == lo else (hi - x) / (hi - lo)
@@ -145,6 +147,7 @@ def rate(
     options: CriteriaOptions | None = None,
     *,
     certainty: tuple[ArrayLike, ArrayLike, ArrayLike] | None = None,
+    against: tuple[ArrayLike, ArrayLike, ArrayLike] | None = None,
 ) -> NDArray[np.float64]:
     """Rating of each member of a set, relative to the set.
 
@@ -174,7 +177,9 @@ def rate(
     out = np.zeros_like(q)
     if meta[0] > 0:
         w = _weights(o.quality, o.duration, o.cost)
-        out += meta[0] * (w[0] * _normalise_high(q, how) + w[1] * _normalise_low(d, how) + w[2] * _normalise_low(c, how))
+        rq, rd, rc = (None, None, None) if against is None else (np.asarray(a, dtype=np.float64) for a in against)
+        out += meta[0] * (w[0] * _normalise_high(q, how, rq) + w[1] * _normalise_low(d, how, rd)
+                          + w[2] * _normalise_low(c, how, rc))
     if meta[1] > 0:
         w = _weights(o.threshold_quality, o.threshold_duration, o.threshold_cost)
         tq = np.ones_like(q) if o.quality_threshold is None else (q >= o.quality_threshold).astype(float)

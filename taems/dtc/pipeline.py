@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from taems.dtc.alternatives import generate, members
+from taems.dtc.alternatives import AlternativeSet, dedup, generate, members, ranking, union
 from taems.dtc.criteria import rate, resolve_criteria, sort_key
 from taems.dtc.problem import Problem, compile_problem, tree_index
 from taems.dtc.schedule import ENUM_LIMIT, Evaluation, may_earn, order, prepare
@@ -27,7 +27,7 @@ from taems.model import qaf as qafs
 from taems.model.distribution import DEFAULT_MAX_POINTS, Distribution
 from taems.model.structure import TaskStructure
 
-__all__ = ["schedule", "rate_schedules", "diagnose", "ROOT_TRIES"]
+__all__ = ["schedule", "rate_schedules", "diagnose", "focused", "ROOT_TRIES"]
 
 #: Groups of K root alternatives (best estimated first) tried until one earns quality,
 #: on the search and on the fast path of single-method alternatives alike.
@@ -110,37 +110,92 @@ def schedule(
 def _search(
     problem: Problem, options: CriteriaOptions, alternatives: int | None, node_cap: int | None, enum_limit: int
 ) -> list[Schedule] | None:
-    """Order the K best root alternatives by estimate; their distinct plans form S.
+    """Order the best root alternatives by estimate until K distinct plans form S.
 
-    Two alternatives that reduce to the same plan are one schedule; those whose
-    methods are the same once :func:`prepare` has dropped the ones that cannot earn
-    give the same plan, so only the first is ordered. Should none of the K earn
-    anything once ordered and evaluated, the next K are tried, up to ``ROOT_TRIES``
-    groups (estimates are only estimates)."""
-    alts = generate(problem, options, node_cap=node_cap, root_cap=None)
-    masks = alts.masks
+    The root alternatives come from :func:`focused`. With K given, one that holds
+    another's methods and more without being estimated better is left out; two alternatives
+    whose methods are the same once :func:`prepare` has dropped the ones that cannot
+    earn give the same plan, so only the first is ordered; two that reduce to the
+    same plan once ordered are one schedule. Alternatives are ordered, best estimated
+    first, until K distinct plans are found, at most ``ROOT_TRIES`` x K of them;
+    should none of K distinct plans earn anything, the next are tried (estimates are
+    only estimates)."""
+    alts = focused(problem, options, alternatives, node_cap)
+    masks = alts.masks if alternatives is None else _undominated(alts)
     K = len(masks) if alternatives is None else max(1, alternatives)
     cache: dict = {}
     seen: set = set()
     prepared: set = set()
-    for lo in range(0, min(len(masks), K * ROOT_TRIES), K):
-        rows: list[tuple[tuple[int, ...], Evaluation, tuple[int, ...]]] = []
-        for mask in masks[lo : lo + K]:
-            ms = members(mask)
-            kept = prepare(problem, ms).methods
-            if kept in prepared:
-                continue  # the plan of an alternative already ordered
-            prepared.add(kept)
-            ev, dropped = order(problem, ms, enum_limit=enum_limit, cache=cache)
-            if ev.plan in seen or not any(ev.plan):
-                # two alternatives that reduce to the same plan are one schedule; one
-                # that reduces to no method at all is none
-                continue
-            seen.add(ev.plan)
-            rows.append((ms, ev, dropped))
-        if rows and max(ev.expected_quality for _, ev, _ in rows) > 0:
-            return rate_schedules(problem, rows, options)
+    rows: list[tuple[tuple[int, ...], Evaluation, tuple[int, ...]]] = []
+    tried = 0
+    for mask in masks:
+        if tried >= K * ROOT_TRIES:
+            break
+        ms = members(mask)
+        kept = prepare(problem, ms).methods
+        if kept in prepared:
+            continue  # the plan of an alternative already ordered
+        prepared.add(kept)
+        tried += 1
+        ev, dropped = order(problem, ms, enum_limit=enum_limit, cache=cache)
+        if ev.plan in seen or not any(ev.plan):
+            # two alternatives that reduce to the same plan are one schedule; one
+            # that reduces to no method at all is none
+            continue
+        seen.add(ev.plan)
+        rows.append((ms, ev, dropped))
+        if len(rows) == K:
+            if max(ev.expected_quality for _, ev, _ in rows) > 0:
+                break
+            rows = []  # none of these earns: the next ones may
+    if rows and max(ev.expected_quality for _, ev, _ in rows) > 0:
+        return rate_schedules(problem, rows, options)
     return None
+
+
+def focused(
+    problem: Problem, options: CriteriaOptions, alternatives: int | None, node_cap: int | None
+) -> AlternativeSet:
+    """The root alternatives the search orders, best first.
+
+    Focusing runs twice. The first run rates each node's candidates relative to
+    that node's set (SPEC section 2); its best K root alternatives by estimate then
+    give a yardstick and a context for the second run, which rates every node's
+    candidates by what they would make of the root: in the place of the context's
+    methods below that node, qualities passed up the QAFs, durations and costs
+    added to the rest of the context, and all of it normalised by the first run's
+    top K (:func:`taems.dtc.criteria.rate`'s ``against``). A part worth much at its
+    node but capped by a ``q_min`` above, or dear beside a cheap rest, is then
+    judged as the root would judge it. The root's own folds keep ``node_cap + K``
+    so that the estimates that know deadlines (:func:`~taems.dtc.alternatives.estimate`)
+    choose among more. Both runs' root alternatives are ranked together on the
+    yardstick. With ``node_cap=None`` or ``alternatives=None`` one run (nothing is
+    cut, or everything is kept)."""
+    if node_cap is None or alternatives is None:
+        return generate(problem, options, node_cap=node_cap, root_cap=None)
+    K = max(1, alternatives)
+    first = generate(problem, options, node_cap=node_cap, root_cap=None, screen=2 * K)
+    if len(first) <= 1:
+        return first
+    top = first.take(np.arange(min(K, len(first))))
+    yardstick = (top.quality, top.duration, top.cost)
+    second = generate(problem, options, node_cap=node_cap, root_cap=None, against=yardstick,
+                      context=top.masks[0], root_node_cap=node_cap + K)
+    both = dedup(union(second, first))
+    return both.take(ranking(both, options, yardstick))
+
+
+def _undominated(alts: AlternativeSet) -> tuple[int, ...]:
+    """The root alternatives in order, less each one that holds another's methods and
+    more without being estimated better in quality, duration or cost."""
+    q, d, c = alts.quality, alts.duration, alts.cost
+    out = []
+    for i, m in enumerate(alts.masks):
+        if any((m & o) == o and q[i] <= q[j] + 1e-12 and d[i] >= d[j] - 1e-12 and c[i] >= c[j] - 1e-12
+               for j, o in enumerate(alts.masks) if o != m):
+            continue
+        out.append(m)
+    return tuple(out)
 
 
 def rate_schedules(

@@ -114,6 +114,11 @@ class Problem:
         return {m.label: i for i, m in enumerate(self.methods)}
 
     @cached_property
+    def under_mask(self) -> tuple[int, ...]:
+        """:attr:`under` as bitmasks over method indexes."""
+        return tuple(sum(1 << k for k in ks) for ks in self.under)
+
+    @cached_property
     def under(self) -> tuple[tuple[int, ...], ...]:
         """Method indexes at or below each node, sorted."""
         out: list[tuple[int, ...]] = [()] * len(self.labels)

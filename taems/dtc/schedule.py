@@ -658,6 +658,7 @@ def order(
     enum_limit: int = ENUM_LIMIT,
     cache: dict | None = None,
     effort: float = 1.0,
+    reorder: bool = True,
 ) -> tuple[Evaluation, tuple[int, ...]]:
     """The best plan found for a method set, evaluated, and the methods dropped.
 
@@ -729,7 +730,17 @@ def order(
 
         _local_search(problem, prep, best.plan, exact_key, budget=n_exact - len(plans))
         best = min(evals, key=lambda e: e.key)
-    return settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
+    ev, dropped = settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
+    kept = plan_methods(ev.plan)
+    if reorder and search and len(kept) > 1 and set(dropped) - set(prep.dropped):
+        # the order was found with methods the plan then did without: order what is
+        # left afresh (the others may have held a better order back)
+        again, more = order(problem, kept, search=search, max_swaps=max_swaps, exhaustive_orders=exhaustive_orders,
+                            search_size=search_size, enum_limit=enum_limit, cache=cache, effort=effort,
+                            reorder=False)
+        if again.key < ev.key:
+            return again, tuple(sorted(set(dropped) | set(more)))
+    return ev, dropped
 
 
 def settle(

@@ -8,7 +8,9 @@ import numpy as np
 import pytest
 
 from taems.dtc import exact, schedule
+from taems.dtc.pipeline import focused
 from taems.dtc.problem import compile_problem
+from taems.dtc.types import CriteriaOptions
 from taems.errors import NoFeasibleSchedule
 from taems.model import NLE, Distribution, Method, Outcome, Task, TaskStructure
 from tests.dtc.gen import benchmark_structure, random_structure
@@ -151,10 +153,11 @@ def test_the_order_free_estimate_counts_facilitation_from_inside_the_set() -> No
     assert q == 4 * 1.5 + 2 and cost == 1.0  # b at its full quality: ratio 1
     assert per_agent[p.methods[a].agent] == 2.0 and per_agent[p.methods[b].agent] == 1.0
     assert estimate(p, {a})[0] == 4.0  # no source in the set, no facilitation
-    # unbounded DTC's top plan of seed 56 (16 s CPU, so not rerun here) earns E[Q] 3.75;
-    # every plan of the focused S used to earn at most 3.0
-    s56 = benchmark_structure(np.random.default_rng(30_056), 30)
-    assert max(x.expected_quality for x in schedule(s56)) >= 3.75 - 1e-9
+    # unbounded DTC's top plan of seed 56 (16 s CPU, so not rerun here) earns E[Q] 3.75
+    # by a facilitation; the search used to see no root alternative above 3.0
+    s56 = compile_problem(benchmark_structure(np.random.default_rng(30_056), 30))
+    best = focused(s56, CriteriaOptions(), 10, 50)
+    assert best.quality[0] >= 3.75 - 1e-9
 
 
 def test_generate_cut_hook_sees_every_focusing_step_and_can_widen_it():
