@@ -1,6 +1,6 @@
 """Figures of the Design-to-Criteria scheduler (docs/perf/dtc.md).
 
-Run: ``.venv/bin/python benchmarks/dtc.py [--quick] [--only NAME ...]``
+Run: ``.venv/bin/python benchmarks/dtc.py [--quick] [--only NAME ...] [--compare-limit N]``
 
 Sections: ``pf`` (PF template, 100/1,000/10,000 candidates), ``random30`` (30-method
 structures: time and goodness against unbounded alternatives), ``big`` (200-method
@@ -115,11 +115,11 @@ def oracle_within(unbounded, k: int) -> float:
 COMPARE_LIMIT = 10_000
 
 
-def bench_random30(quick: bool) -> None:
+def bench_random30(quick: bool, limit: int | None = None) -> None:
     from taems.dtc.schedule import may_earn
 
     count = 30 if quick else 200
-    limit = 2000 if quick else COMPARE_LIMIT
+    limit = limit if limit is not None else 2000 if quick else COMPARE_LIMIT
     print(f"## 30-method random structures ({count} seeded instances, benchmark_structure)")
     wall, cpu, sizes, infeasible, proven = [], [], [], 0, 0
     ratios, oracle, holds, missing = [], [], [], 0
@@ -213,9 +213,15 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="fewer instances and repeats")
     ap.add_argument("--only", nargs="*", choices=sorted(SECTIONS), help="sections to run")
+    ap.add_argument("--compare-limit", type=int, default=None,
+                    help=f"random30: compare with unbounded DTC up to this many root alternatives"
+                         f" (default {COMPARE_LIMIT}; 2,000 with --quick)")
     args = ap.parse_args()
     for name in args.only or SECTIONS:
-        SECTIONS[name](args.quick)
+        if name == "random30":
+            bench_random30(args.quick, args.compare_limit)
+        else:
+            SECTIONS[name](args.quick)
         sys.stdout.flush()
 
 

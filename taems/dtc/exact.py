@@ -23,7 +23,7 @@ from typing import Any
 from taems.dtc.criteria import resolve_criteria
 from taems.dtc.pipeline import rate_schedules
 from taems.dtc.problem import Problem, compile_problem
-from taems.dtc.schedule import FINAL_ENUM_LIMIT, Evaluation, all_orders, evaluate, order, prepare, settle
+from taems.dtc.schedule import FINAL_ENUM_LIMIT, Evaluation, all_orders, evaluate, order, plan_methods, prepare, settle
 from taems.dtc.types import Schedule
 from taems.errors import NoFeasibleSchedule
 from taems.model import qaf as qafs
@@ -73,6 +73,24 @@ def _orders(problem: Problem, methods: tuple[int, ...]) -> list[tuple[tuple[int,
     plans = all_orders(problem, prep)
     assert plans is not None
     return plans
+
+
+def _best_order(problem: Problem, methods: tuple[int, ...], enum_limit: int, cache: dict,
+                reorder: bool = True) -> tuple[Evaluation, tuple[int, ...]]:
+    """Every order of ``methods`` evaluated, the best settled as the scheduler settles
+    its plans; when that dropped methods, what is left is ordered afresh the same way
+    and the better kept (as :func:`taems.dtc.schedule.order` does)."""
+    prep = prepare(problem, methods)
+    evals = [evaluate(problem, plan, enum_limit=enum_limit, cache=cache) for plan in _orders(problem, methods)]
+    best = min(evals, key=lambda e: e.key)
+    # the scheduler's last steps: methods that never run dropped, the checks' repair
+    best, dropped = settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
+    kept = plan_methods(best.plan)
+    if reorder and len(kept) > 1 and set(dropped) - set(prep.dropped):
+        again, more = _best_order(problem, kept, enum_limit, cache, reorder=False)
+        if again.key < best.key:
+            return again, tuple(sorted(set(dropped) | set(more)))
+    return best, dropped
 
 
 def count_plans(problem: Problem) -> int:
@@ -136,11 +154,7 @@ def exact(
     seen: set = set()
     for alt in all_alternatives(problem):
         methods = tuple(sorted(alt))
-        prep = prepare(problem, methods)
-        evals = [evaluate(problem, plan, enum_limit=enum_limit, cache=cache) for plan in _orders(problem, methods)]
-        best = min(evals, key=lambda e: e.key)
-        # the scheduler's last steps: methods that never run dropped, the checks' repair
-        best, dropped = settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
+        best, dropped = _best_order(problem, methods, enum_limit, cache)
         if best.plan in seen or not any(best.plan):
             continue  # as the scheduler: one schedule per plan, none for an empty plan
         seen.add(best.plan)

@@ -110,26 +110,31 @@ def schedule(
 def _search(
     problem: Problem, options: CriteriaOptions, alternatives: int | None, node_cap: int | None, enum_limit: int
 ) -> list[Schedule] | None:
-    """Order the best root alternatives by estimate until K distinct plans form S.
+    """Order the best root alternatives by estimate; their distinct plans form S.
 
     The root alternatives come from :func:`focused`. With K given, one that holds
-    another's methods and more without being estimated better is left out; two alternatives
+    another's methods and more without being estimated better waits until the
+    others have been ordered (it mostly orders to the same plan). Two alternatives
     whose methods are the same once :func:`prepare` has dropped the ones that cannot
     earn give the same plan, so only the first is ordered; two that reduce to the
-    same plan once ordered are one schedule. Alternatives are ordered, best estimated
-    first, until K distinct plans are found, at most ``ROOT_TRIES`` x K of them;
-    should none of K distinct plans earn anything, the next are tried (estimates are
-    only estimates)."""
+    same plan once ordered are one schedule. K alternatives are ordered, best
+    estimated first (fewer if K distinct plans come sooner); should none of the
+    plans earn anything, more are ordered, up to ``ROOT_TRIES`` x K in all
+    (estimates are only estimates), and S is the last K distinct plans."""
     alts = focused(problem, options, alternatives, node_cap)
-    masks = alts.masks if alternatives is None else _undominated(alts)
+    if alternatives is None:
+        masks = alts.masks
+    else:
+        masks = _undominated_first(alts)
     K = len(masks) if alternatives is None else max(1, alternatives)
     cache: dict = {}
     seen: set = set()
     prepared: set = set()
     rows: list[tuple[tuple[int, ...], Evaluation, tuple[int, ...]]] = []
     tried = 0
+    earns = False
     for mask in masks:
-        if tried >= K * ROOT_TRIES:
+        if tried >= K * ROOT_TRIES or (tried >= K and earns):
             break
         ms = members(mask)
         kept = prepare(problem, ms).methods
@@ -143,11 +148,12 @@ def _search(
             # that reduces to no method at all is none
             continue
         seen.add(ev.plan)
+        if not earns and len(rows) == K:
+            rows = []  # none of K plans earns: the next ones may
         rows.append((ms, ev, dropped))
-        if len(rows) == K:
-            if max(ev.expected_quality for _, ev, _ in rows) > 0:
-                break
-            rows = []  # none of these earns: the next ones may
+        earns = earns or ev.expected_quality > 0
+        if len(rows) == K and earns:
+            break
     if rows and max(ev.expected_quality for _, ev, _ in rows) > 0:
         return rate_schedules(problem, rows, options)
     return None
@@ -185,17 +191,17 @@ def focused(
     return both.take(ranking(both, options, yardstick))
 
 
-def _undominated(alts: AlternativeSet) -> tuple[int, ...]:
-    """The root alternatives in order, less each one that holds another's methods and
-    more without being estimated better in quality, duration or cost."""
+def _undominated_first(alts: AlternativeSet) -> tuple[int, ...]:
+    """The root alternatives in order, except that each one that holds another's
+    methods and more without being estimated better in quality, duration or cost
+    comes after all the others (in order too)."""
     q, d, c = alts.quality, alts.duration, alts.cost
-    out = []
+    first, later = [], []
     for i, m in enumerate(alts.masks):
-        if any((m & o) == o and q[i] <= q[j] + 1e-12 and d[i] >= d[j] - 1e-12 and c[i] >= c[j] - 1e-12
-               for j, o in enumerate(alts.masks) if o != m):
-            continue
-        out.append(m)
-    return tuple(out)
+        dominated = any((m & o) == o and q[i] <= q[j] + 1e-12 and d[i] >= d[j] - 1e-12 and c[i] >= c[j] - 1e-12
+                        for j, o in enumerate(alts.masks) if o != m)
+        (later if dominated else first).append(m)
+    return tuple(first + later)
 
 
 def rate_schedules(

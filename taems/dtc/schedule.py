@@ -732,9 +732,12 @@ def order(
         best = min(evals, key=lambda e: e.key)
     ev, dropped = settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
     kept = plan_methods(ev.plan)
-    if reorder and search and len(kept) > 1 and set(dropped) - set(prep.dropped):
-        # the order was found with methods the plan then did without: order what is
-        # left afresh (the others may have held a better order back)
+    gone = set(dropped) - set(prep.dropped)
+    busy = {problem.methods[k].agent for k in kept}
+    if reorder and search and len(kept) > 1 and any(problem.methods[k].agent in busy for k in gone):
+        # the order was found with methods the plan then did without, beside methods
+        # of their agents: order what is left afresh (the others may have held a
+        # better order back)
         again, more = order(problem, kept, search=search, max_swaps=max_swaps, exhaustive_orders=exhaustive_orders,
                             search_size=search_size, enum_limit=enum_limit, cache=cache, effort=effort,
                             reorder=False)
