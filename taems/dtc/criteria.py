@@ -160,6 +160,11 @@ def rate(
     certainty : tuple of three array_like, optional
         ``P(Q >= E[Q])``, ``P(D <= E[D])``, ``P(C <= E[C])`` per member; needed only
         when a certainty slider is set (taken as 1 when absent).
+    against : tuple of three array_like, optional
+        A yardstick set's Q, D and C: the raw-goodness terms are normalised by its
+        largest (and smallest) values instead of the set's own, so members are
+        rated as they would be beside that set (focusing rates candidates against
+        the first run's top K this way).
 
     Returns
     -------

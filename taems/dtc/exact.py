@@ -23,7 +23,8 @@ from typing import Any
 from taems.dtc.criteria import resolve_criteria
 from taems.dtc.pipeline import rate_schedules
 from taems.dtc.problem import Problem, compile_problem
-from taems.dtc.schedule import FINAL_ENUM_LIMIT, Evaluation, all_orders, evaluate, order, plan_methods, prepare, settle
+from taems.dtc.schedule import (FINAL_ENUM_LIMIT, Evaluation, all_orders, evaluate, order, plan_methods, prepare,
+                                reorder_after, settle)
 from taems.dtc.types import Schedule
 from taems.errors import NoFeasibleSchedule
 from taems.model import qaf as qafs
@@ -85,9 +86,8 @@ def _best_order(problem: Problem, methods: tuple[int, ...], enum_limit: int, cac
     best = min(evals, key=lambda e: e.key)
     # the scheduler's last steps: methods that never run dropped, the checks' repair
     best, dropped = settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
-    kept = plan_methods(best.plan)
-    if reorder and len(kept) > 1 and set(dropped) - set(prep.dropped):
-        again, more = _best_order(problem, kept, enum_limit, cache, reorder=False)
+    if reorder and reorder_after(problem, prep, best, dropped):
+        again, more = _best_order(problem, plan_methods(best.plan), enum_limit, cache, reorder=False)
         if again.key < best.key:
             return again, tuple(sorted(set(dropped) | set(more)))
     return best, dropped

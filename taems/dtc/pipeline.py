@@ -118,9 +118,9 @@ def _search(
     whose methods are the same once :func:`prepare` has dropped the ones that cannot
     earn give the same plan, so only the first is ordered; two that reduce to the
     same plan once ordered are one schedule. K alternatives are ordered, best
-    estimated first (fewer if K distinct plans come sooner); should none of the
-    plans earn anything, more are ordered, up to ``ROOT_TRIES`` x K in all
-    (estimates are only estimates), and S is the last K distinct plans."""
+    estimated first, and their distinct plans form S; should none of them earn
+    anything, more are ordered, up to ``ROOT_TRIES`` x K in all (estimates are only
+    estimates), and S is the last K distinct plans."""
     alts = focused(problem, options, alternatives, node_cap)
     if alternatives is None:
         masks = alts.masks

@@ -732,18 +732,22 @@ def order(
         best = min(evals, key=lambda e: e.key)
     ev, dropped = settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
     kept = plan_methods(ev.plan)
-    gone = set(dropped) - set(prep.dropped)
-    busy = {problem.methods[k].agent for k in kept}
-    if reorder and search and len(kept) > 1 and any(problem.methods[k].agent in busy for k in gone):
-        # the order was found with methods the plan then did without, beside methods
-        # of their agents: order what is left afresh (the others may have held a
-        # better order back)
+    if reorder and search and reorder_after(problem, prep, ev, dropped):
         again, more = order(problem, kept, search=search, max_swaps=max_swaps, exhaustive_orders=exhaustive_orders,
                             search_size=search_size, enum_limit=enum_limit, cache=cache, effort=effort,
                             reorder=False)
         if again.key < ev.key:
             return again, tuple(sorted(set(dropped) | set(more)))
     return ev, dropped
+
+
+def reorder_after(problem: Problem, prep: _Prepared, ev: Evaluation, dropped: Sequence[int]) -> bool:
+    """Whether the methods left in ``ev``'s plan are worth ordering afresh: the order
+    was found with methods that settling then dropped beside methods of their agents
+    (they may have held a better order of the others back)."""
+    kept = plan_methods(ev.plan)
+    busy = {problem.methods[k].agent for k in kept}
+    return len(kept) > 1 and any(problem.methods[k].agent in busy for k in set(dropped) - set(prep.dropped))
 
 
 def settle(
