@@ -79,6 +79,8 @@ under the yardstick of the scheduler's rated set is the scheduler's own top.
 from __future__ import annotations
 
 import itertools
+import os
+import sys
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
@@ -319,6 +321,29 @@ def _highs() -> Any:
     return highspy
 
 
+_BANNER_SHOWN = False
+
+
+def _new_highs(highspy: Any) -> Any:
+    """A solver instance; the first one is made with file descriptor 1 pointed at
+    /dev/null, since HiGHS prints its banner to C's stdout at its first construction
+    (before any option can turn output off)."""
+    global _BANNER_SHOWN
+    if _BANNER_SHOWN:
+        return highspy.Highs()
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "wb") as null:
+            os.dup2(null.fileno(), 1)
+            h = highspy.Highs()
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+    _BANNER_SHOWN = True
+    return h
+
+
 @dataclass
 class _Solved:
     x: np.ndarray | None
@@ -330,7 +355,7 @@ class _Solved:
 
 def _solve(model: _Model, objective: _Expr, time_limit: float | None) -> _Solved:
     highspy = _highs()
-    h = highspy.Highs()
+    h = _new_highs(highspy)
     for name, value in (("output_flag", False), ("threads", 1), ("random_seed", 0), ("mip_rel_gap", 1e-7),
                         ("mip_abs_gap", 1e-9), ("mip_feasibility_tolerance", 1e-7),
                         ("primal_feasibility_tolerance", 1e-8)):

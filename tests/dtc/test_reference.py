@@ -224,3 +224,20 @@ def test_continuous_effects(monkeypatch):
             continue  # two effects on one method: at most one may be continuous
         checked += 1
     assert checked >= 6
+
+
+def test_the_solver_prints_nothing():
+    # HiGHS writes a banner to C's stdout at its first construction; a fresh process
+    # shows whether it reaches the user's terminal
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    code = ("from taems.model import Method, Outcome, Task, TaskStructure\n"
+            "from taems.dtc.reference import optimum\n"
+            "s = TaskStructure(forms=(Task('T', qaf='q_max', subtasks=('a',)),\n"
+            "    Method('a', agent='A', outcomes=(Outcome.certain(quality=2, duration=1),))))\n"
+            "print(round(optimum(s, normalisers=(2.0, 1.0, 0.0)).goodness, 3))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         cwd=Path(__file__).resolve().parents[2])
+    assert out.stdout == "0.7\n", out.stdout  # 0.6 + 0.3 * 0 + 0.1 (a zero normaliser scores 1)
