@@ -30,7 +30,7 @@ import argparse
 import sys
 import time
 from collections import Counter
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -43,8 +43,8 @@ from dtc_reference import deterministic_structure, ordered_as_well  # noqa: E402
 
 from taems.dtc import schedule  # noqa: E402
 from taems.dtc.alternatives import (  # noqa: E402
-    AlternativeSet, _focus, enabled_closure, generate, members, method_estimates)
-from taems.dtc.criteria import rate, resolve_criteria  # noqa: E402
+    AlternativeSet, _focus, dedup, enabled_closure, generate, members, method_estimates, ranking)
+from taems.dtc.criteria import resolve_criteria  # noqa: E402
 from taems.dtc.problem import compile_problem  # noqa: E402
 from taems.dtc.reference import fixed_goodness, normalisers_of, optimum  # noqa: E402
 from taems.dtc.schedule import order, prepare  # noqa: E402
@@ -53,16 +53,6 @@ from taems.model import qaf as qafs  # noqa: E402
 
 K = 10
 NODE_CAP = 50
-
-
-def ranking(alts: AlternativeSet, options) -> np.ndarray:
-    """Indexes of ``alts`` best first, as ``_focus`` and ``generate`` order them."""
-    g = rate(alts.quality, alts.duration, alts.cost, options)
-    return np.lexsort((np.array([float(m) for m in alts.masks]), -alts.quality, -g))
-
-
-def dedup(alts: AlternativeSet) -> AlternativeSet:
-    return _focus(alts, None, None)
 
 
 @dataclass
@@ -95,9 +85,9 @@ class Trace:
 
 def serial_run(problem, mask: int) -> tuple[list[float], set[int]]:
     """Each agent's methods of ``mask`` run one after another in order of earliest start
-    time, each waiting for its earliest start: per agent its finish (the estimate
-    ``generate`` uses adds every method's earliest start time to its agent's sum
-    instead), and the methods that meet their deadline in that run."""
+    time, each waiting for its earliest start: per agent its finish (``generate``'s
+    vectorised estimate is a lower bound on it), and the methods that meet their
+    deadline in that run."""
     finish = [0.0] * max(1, len(problem.agent_names))
     on_time = set()
     for k in sorted(members(mask), key=lambda k: (problem.methods[k].est, k)):
@@ -117,7 +107,7 @@ def usable_quality(problem, node: int) -> float:
     """The most quality of ``node`` its ancestors can use: up a chain of quality-passing
     tasks (q_max, q_min, q_exactly_one, weights 1), a q_min ancestor passes on no more
     than its other children's largest possible quality (inf where no bound applies)."""
-    parent = {c: n for n in range(len(problem.labels)) for c in problem.children[n]}
+    parent = problem.parent
     cap, n = np.inf, node
     while n in parent:
         a = parent[n]
@@ -187,15 +177,15 @@ def traced_generate(problem, options, r_mask: int, dead: int, normalisers, rescu
             kept = {alts.masks.index(m) for m in out.masks}
             unenabled = sum(len(closed[i]) < len(members(alts.masks[i])) for i in kept)
             q = np.array([node_quality(problem, n, keep) for keep in closed])
-            closure_rank = rank_in(AlternativeSet(alts.masks, q, alts.agent_duration, alts.cost), holds(alts, part))
+            closure_rank = rank_in(replace(alts, quality=q), holds(alts, part))
             cap = usable_quality(problem, n)
-            usable_rank = rank_in(AlternativeSet(alts.masks, np.minimum(alts.quality, cap), alts.agent_duration,
-                                                 alts.cost), holds(alts, part))
+            usable_rank = rank_in(replace(alts, quality=np.minimum(alts.quality, cap)), holds(alts, part))
             serial = np.array([serial_duration(problem, m) for m in alts.masks]).reshape(len(alts), -1)
-            serial_rank = rank_in(AlternativeSet(alts.masks, alts.quality, serial, alts.cost), holds(alts, part))
+            serial_rank = rank_in(AlternativeSet.of_finish(alts.masks, alts.quality, serial, alts.cost),
+                                  holds(alts, part))
             q = np.array([node_quality(problem, n, serial_run(problem, m)[1] & closed[i])
                           for i, m in enumerate(alts.masks)])
-            feasible_rank = rank_in(AlternativeSet(alts.masks, q, serial, alts.cost), holds(alts, part))
+            feasible_rank = rank_in(AlternativeSet.of_finish(alts.masks, q, serial, alts.cost), holds(alts, part))
             g = np.array([fixed_goodness(*row(i), normalisers) for i in range(len(alts))])
             fixed = np.lexsort((np.array([float(m) for m in alts.masks]), -alts.quality, -g))
             fixed_rank = min(int(np.flatnonzero(fixed == i)[0]) for i in holds(alts, part))
@@ -236,7 +226,7 @@ def holding(problem, root: AlternativeSet, R: tuple[int, ...]) -> list[int]:
 
 def path(problem, label: str) -> str:
     """The QAFs from the root down to node ``label``."""
-    parent = {c: n for n in range(len(problem.labels)) for c in problem.children[n]}
+    parent = problem.parent
     n, out = problem.node_index[label], []
     while n in parent:
         n = parent[n]
@@ -288,15 +278,14 @@ def classify(seed: int, s, rated, ref) -> Loss:
         return Loss(seed, ratio, "other", detail + f"; in S: {in_s}")
     fixes = []
     for name, which in (("quality", (0,)), ("duration", (1,)), ("cost", (2,)), ("all three", (0, 1, 2))):
-        q, d, c = root.quality.copy(), root.agent_duration.copy(), root.cost.copy()
+        q, d, c = root.quality.copy(), root.duration.copy(), root.cost.copy()
         if 0 in which:
             q[rank] = true[0]
         if 1 in which:
-            d[rank] = 0.0
-            d[rank, 0] = true[1]
+            d[rank] = true[1]
         if 2 in which:
             c[rank] = true[2]
-        new = AlternativeSet(root.masks, q, d, c)
+        new = AlternativeSet.of_finish(root.masks, q, d[:, None], c)
         r = int(np.flatnonzero(ranking(new, options) == rank)[0])
         if r < K:
             fixes.append(f"{name} (rank {r + 1})")
@@ -344,7 +333,7 @@ def main() -> None:
         print("  - at the cut, the change of the node's rating that alone keeps the part in its 50 (enables:"
               " quality only from methods enabled inside the set; q_min cap: no reward for quality above what the"
               " q_min ancestors pass on; duration: per-agent serial finish in order of earliest start instead of"
-              " the sum of earliest start + duration; feasibility: that, with quality only from methods enabled"
+              " generate's lower bound; feasibility: that, with quality only from methods enabled"
               " inside the set and on time in that run; S's normalisers: the estimates rated with S's bestQ, maxD,"
               " maxC instead of the node's candidates'): "
               + ", ".join(f"{w} {n}" for w, n in single.most_common()))

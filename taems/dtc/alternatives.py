@@ -68,6 +68,22 @@ class AlternativeSet:
             self.agent_release[idx], self.agent_end[idx],
         )
 
+    @classmethod
+    def of_finish(cls, masks: tuple[int, ...], quality: NDArray[np.float64], finish: NDArray[np.float64],
+                  cost: NDArray[np.float64]) -> "AlternativeSet":
+        """Alternatives whose per-agent finish times are known (``finish``, shape (n, A))."""
+        return cls(masks, quality, finish, cost, np.zeros_like(finish), finish)
+
+    @classmethod
+    def of_method(cls, problem: Problem, k: int) -> "AlternativeSet":
+        """Method ``k``'s one alternative, with :func:`method_estimates`' estimates."""
+        q, _, c = method_estimates(problem, k)
+        m = problem.methods[k]
+        A = len(problem.agent_names)
+        total, release, end = np.zeros((1, A)), np.full((1, A), np.inf), np.zeros((1, A))
+        total[0, m.agent], release[0, m.agent], end[0, m.agent] = m.expected_duration, m.est, m.est + m.expected_duration
+        return cls((1 << k,), np.array([q]), total, np.array([c]), release, end)
+
     def scaled(self, weight: float) -> "AlternativeSet":
         if weight == 1.0:
             return self
@@ -267,22 +283,19 @@ def _meet_quality(m: MethodInfo, begin: float, fd: float) -> float:
 
 def _reestimate(problem: Problem, alts: AlternativeSet) -> AlternativeSet:
     rows = [estimate(problem, set(members(m))) for m in alts.masks]
-    finish = np.array([r[1] for r in rows]).reshape(len(rows), -1)
-    return AlternativeSet(
-        alts.masks,
-        np.array([r[0] for r in rows]),
-        finish,
-        np.array([r[2] for r in rows]),
-        np.zeros_like(finish),
-        finish,
-    )
+    return AlternativeSet.of_finish(alts.masks, np.array([r[0] for r in rows]),
+                                    np.array([r[1] for r in rows]).reshape(len(rows), -1), np.array([r[2] for r in rows]))
 
 
 def ranking(alts: AlternativeSet, options: CriteriaOptions,
-            against: tuple[ArrayLike, ArrayLike, ArrayLike] | None = None) -> NDArray[np.intp]:
-    """Indexes of ``alts``, best rated first (relative to ``alts``, or to ``against``);
-    ties: higher estimated quality, then the smaller mask."""
-    g = rate(alts.quality, alts.duration, alts.cost, options, against=against)
+            against: tuple[ArrayLike, ArrayLike, ArrayLike] | None = None,
+            rated: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]] | None = None
+            ) -> NDArray[np.intp]:
+    """Indexes of ``alts``, best rated first (relative to ``alts``, or to ``against``;
+    on ``rated`` (Q, D, C) instead of their own estimates if given); ties: higher
+    estimated quality, then the smaller mask."""
+    q, d, c = (alts.quality, alts.duration, alts.cost) if rated is None else rated
+    g = rate(q, d, c, options, against=against)
     return np.lexsort((np.array([float(m) for m in alts.masks]), -alts.quality, -g))
 
 
@@ -310,12 +323,8 @@ def _focus(
     alts = dedup(alts)
     if cap is None or len(alts) <= cap:
         return alts
-    if context is not None and node >= 0:
-        q, d, c = context.at_root(node, children, alts)
-        g = rate(q, d, c, options, against=against)
-        order = np.lexsort((np.array([float(m) for m in alts.masks]), -alts.quality, -g))
-    else:
-        order = ranking(alts, options, against)
+    rated = context.at_root(node, children, alts) if context is not None and node >= 0 else None
+    order = ranking(alts, options, against, rated)
     return alts.take(np.sort(order[:cap]))
 
 
@@ -329,16 +338,16 @@ class _Context:
     def __init__(self, problem: Problem, mask: int) -> None:
         self.problem = problem
         self.mask = mask
-        n_nodes = len(problem.labels)
         self.under_mask = problem.under_mask
-        self.parent: dict[int, int] = {c: n for n in range(n_nodes) for c in problem.children[n]}
+        self.parent = problem.parent
         ctx = set(members(mask))
+        base = _base_quality(problem)
         self.quality: dict[int, float] = {}
 
         def visit(n: int) -> float:
             if problem.is_method[n]:
                 k = problem.method_of_node[n]
-                v = method_estimates(problem, k)[0] if k in ctx else 0.0
+                v = base[k] if k in ctx else 0.0
             else:
                 kids = problem.children[n]
                 vals = [w * visit(c) for c, w in zip(kids, problem.child_weights[n])]
@@ -518,11 +527,7 @@ def generate(
             if k < 0:
                 out = _empty(A)
             else:
-                q, d, c = method_estimates(problem, k)
-                m = problem.methods[k]
-                dv, rel, end = np.zeros((1, A)), np.full((1, A), np.inf), np.zeros((1, A))
-                dv[0, m.agent], rel[0, m.agent], end[0, m.agent] = d - m.est, m.est, d
-                out = AlternativeSet((1 << k,), np.array([q]), dv, np.array([c]), rel, end)
+                out = AlternativeSet.of_method(problem, k)
             memo[n] = out
             return out
         qaf = problem.qaf[n]

@@ -180,18 +180,25 @@ class Problem:
         return any(q in qafs.ORDER_SENSITIVE for q in self.qaf if q)
 
     @cached_property
+    def parent(self) -> dict[int, int]:
+        """Each node's parent (its first, should a node be listed under two)."""
+        out: dict[int, int] = {}
+        for n, kids in enumerate(self.children):
+            for c in kids:
+                out.setdefault(c, n)
+        return out
+
+    @cached_property
     def parent_chain_weight(self) -> tuple[float, ...]:
         """For each method: product of weighting factors from it to the root (first parent)."""
-        parent: dict[int, tuple[int, float]] = {}
-        for n, kids in enumerate(self.children):
-            for c, w in zip(kids, self.child_weights[n]):
-                parent.setdefault(c, (n, w))
+        parent = self.parent
         out = []
         for m in self.methods:
             w, cur = 1.0, m.node
             while cur in parent:
-                cur, wc = parent[cur]
-                w *= wc
+                nxt = parent[cur]
+                w *= self.child_weights[nxt][self.children[nxt].index(cur)]
+                cur = nxt
             out.append(w)
         return tuple(out)
 

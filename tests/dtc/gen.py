@@ -145,11 +145,13 @@ def pf_template(rng: np.random.Generator, n: int, *, agent: str = "PF") -> TaskS
     return TaskStructure(forms=tuple(forms))
 
 
-def benchmark_structure(rng: np.random.Generator, n_methods: int, *, n_agents: int = 3) -> TaskStructure:
+def benchmark_structure(rng: np.random.Generator, n_methods: int, *, n_agents: int = 3, points: int = 2
+                        ) -> TaskStructure:
     """The benchmark family of the performance note: QAFs from q_min/q_max/q_sum/
     q_exactly_one, about n/4 enables, earliest start times on some methods, and
-    two-point outcomes."""
+    two-point outcomes (``points=1``: the deterministic variant of
+    benchmarks/dtc_reference.py)."""
     return random_structure(
-        rng, n_methods, n_agents=n_agents, windows=True, nle_rate=0.25, points=2, outcomes=1,
+        rng, n_methods, n_agents=n_agents, windows=True, nle_rate=0.25, points=points, outcomes=1,
         qafs=("q_min", "q_max", "q_sum", "q_exactly_one"),
     )

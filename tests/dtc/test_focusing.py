@@ -17,15 +17,12 @@ from taems.dtc.problem import compile_problem
 from taems.dtc.schedule import order
 from taems.errors import NoFeasibleSchedule
 from taems.model import Method, Outcome, Task, TaskStructure
-from tests.dtc.gen import random_structure
-
-FAMILY_QAFS = ("q_min", "q_max", "q_sum", "q_exactly_one")
+from tests.dtc.gen import benchmark_structure
 
 
 def deterministic_structure(seed: int):
     """benchmarks/dtc_reference.py's deterministic variant of the benchmark family."""
-    return random_structure(np.random.default_rng(30_000 + seed), 30, n_agents=3, windows=True,
-                            nle_rate=0.25, points=1, outcomes=1, qafs=FAMILY_QAFS)
+    return benchmark_structure(np.random.default_rng(30_000 + seed), 30, points=1)
 
 
 def method(label: str, agent: str, q: float, d: float, c: float = 0.0, est: float | None = None,
@@ -96,11 +93,7 @@ def test_a_part_is_judged_by_the_root_it_makes() -> None:
     parts = generate(p, node_cap=None, root_cap=None)  # the root's alternatives, for their parts of A
     seen = {}
     for k in ("a_big", "a_small"):
-        m = p.methods[idx[k]]
-        one = AlternativeSet((1 << idx[k],), np.array([m.expected_quality]), np.array([[m.expected_duration, 0.0]]),
-                             np.array([m.expected_cost]), np.array([[m.est, np.inf]]),
-                             np.array([[m.est + m.expected_duration, 0.0]]))
-        q, d, c = ctx.at_root(a_node, p.children[a_node], one)
+        q, d, c = ctx.at_root(a_node, p.children[a_node], AlternativeSet.of_method(p, idx[k]))
         seen[k] = (float(q[0]), float(d[0]), float(c[0]))
     assert seen["a_big"] == (5.0, 9.0, 10.0)  # capped at b's 5; b runs beside it on Y
     assert seen["a_small"] == (5.0, 3.0, 3.0)
