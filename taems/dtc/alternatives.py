@@ -176,7 +176,7 @@ def estimate(problem: Problem, methods: set[int]) -> tuple[float, NDArray[np.flo
             kids = problem.children[n]
             vals = [w * visit(c) for c, w in zip(kids, problem.child_weights[n])]
             ran = [bool(under_mask[c] & keep_mask) for c in kids]
-            v = float(qafs.accumulate(problem.qaf[n], vals, executed=ran)) if kids else 0.0
+            v = qafs.accumulate_numbers(problem.qaf[n], vals, executed=ran) if kids else 0.0
         memo[n] = v
         return v
 
@@ -282,7 +282,15 @@ def _meet_quality(m: MethodInfo, begin: float, fd: float) -> float:
 
 
 def _reestimate(problem: Problem, alts: AlternativeSet) -> AlternativeSet:
-    rows = [estimate(problem, set(members(m))) for m in alts.masks]
+    """``alts`` with :func:`estimate`'s values (memoised per problem by mask: the two
+    focusing runs share most of their root alternatives)."""
+    memo = _memo(problem).setdefault("root", {})
+    rows = []
+    for m in alts.masks:
+        got = memo.get(m)
+        if got is None:
+            got = memo[m] = estimate(problem, set(members(m)))
+        rows.append(got)
     return AlternativeSet.of_finish(alts.masks, np.array([r[0] for r in rows]),
                                     np.array([r[1] for r in rows]).reshape(len(rows), -1), np.array([r[2] for r in rows]))
 

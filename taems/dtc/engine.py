@@ -388,15 +388,18 @@ def execute_vectorised(problem: Problem, sequences: Sequence[Sequence[int]], sce
     S = scen.size
     plan = {k for seq in sequences for k in seq}
     st = _State(problem, plan, S)
-    A = len(sequences)
-    seqs = [np.array(list(seq) + [-1], dtype=np.int64) for seq in sequences]
-    ptr = np.zeros((A, S), dtype=np.int64)
-    free = np.zeros((A, S))
-    for _ in range(len(plan)):
-        step = _choose(problem, st, scen, seqs, ptr, free, plan)
-        if step is None:
-            break
-        _advance(problem, st, scen, step, ptr, free)
+    if _independent(problem, plan):
+        _run_independent(problem, st, scen, sequences)
+    else:
+        A = len(sequences)
+        seqs = _sequence_table(sequences)
+        ptr = np.zeros((A, S), dtype=np.int64)
+        free = np.zeros((A, S))
+        for _ in range(len(plan)):
+            step = _choose(problem, st, scen, seqs, ptr, free, plan)
+            if step is None:
+                break
+            _advance(problem, st, scen, step, ptr, free)
     root_q = np.array(st.node_state(problem.root_index, np.inf)[0], dtype=np.float64)
     arr = st.arrays
     if plan:
@@ -406,6 +409,36 @@ def execute_vectorised(problem: Problem, sequences: Sequence[Sequence[int]], sce
         makespan = cost = np.zeros(S)
     return Outcome(scen.weight, root_q, makespan, cost, arr["start"], arr["finish"], arr["quality"], arr["ran"],
                    st.index)
+
+
+def _independent(problem: Problem, plan: set[int]) -> bool:
+    """Whether no method of the plan waits on, or is changed by, anything but its own
+    agent's order (no enables, disables, facilitates, hinders or ``after`` inside the
+    plan, every earliest start finite): then each agent's methods simply run one after
+    another."""
+    for k in plan:
+        m = problem.methods[k]
+        if m.gates or m.effects or not np.isfinite(m.est) or any(j in plan for j in m.after):
+            return False
+    return True
+
+
+def _run_independent(problem: Problem, st: _State, scen: Scenarios, sequences: Sequence[Sequence[int]]) -> None:
+    """:func:`execute_vectorised`'s events for a plan of :func:`_independent` methods,
+    agent by agent (the same arithmetic as :func:`_choose` and :func:`_process`)."""
+    for seq in sequences:
+        free: Array | float = 0.0
+        for k in seq:
+            m = problem.methods[k]
+            when = np.maximum(free, m.est)
+            fin = when + scen.duration[k]
+            st.processed[k][:] = True
+            st.ran[k][:] = True
+            st.start[k][:] = when
+            st.finish[k][:] = fin
+            st.quality[k][:] = np.where(fin <= m.deadline + _EPS, scen.quality[k], 0.0)
+            st.cost[k][:] = scen.cost[k]
+            free = fin
 
 
 @dataclass
@@ -430,7 +463,7 @@ def _choose(
     problem: Problem,
     st: _State,
     scen: Scenarios,
-    seqs: Sequence[NDArray[np.int64]],
+    seqs: NDArray[np.int64],
     ptr: NDArray[np.int64],
     free: Array,
     plan: set[int],
@@ -439,7 +472,7 @@ def _choose(
     A, S = ptr.shape
     cand = np.full((A, S), np.inf)
     skip = np.zeros((A, S), dtype=bool)
-    nxt = np.stack([seqs[a][ptr[a]] for a in range(A)]) if A else np.zeros((0, S), dtype=np.int64)
+    nxt = np.take_along_axis(seqs, ptr, axis=1) if A else np.zeros((0, S), dtype=np.int64)
     for a in range(A):
         ks = _distinct(nxt[a])
         for k in ks:
@@ -489,12 +522,21 @@ def _choose(
     return _Step(nxt, skip, best, when, stuck, pending.any(axis=0), cand)
 
 
+def _sequence_table(sequences: Sequence[Sequence[int]]) -> NDArray[np.int64]:
+    """Agents' method sequences as rows of one array, padded with -1 ("done") so that
+    every row ends with at least one -1."""
+    table = np.full((len(sequences), max((len(q) for q in sequences), default=0) + 1), -1, dtype=np.int64)
+    for a, seq in enumerate(sequences):
+        table[a, : len(seq)] = seq
+    return table
+
+
 def _advance(problem: Problem, st: _State, scen: Scenarios, step: _Step, ptr: NDArray[np.int64], free: Array) -> None:
     """Carry out ``step``: start or skip the chosen methods, move the agents' pointers."""
-    for a in range(ptr.shape[0]):
-        chosen_a = step.active & (step.best == a)
-        if not chosen_a.any():
-            continue
+    A = ptr.shape[0]
+    chosen = _distinct(step.best[step.active]) if A > 1 else [0]
+    for a in chosen:
+        chosen_a = step.active & (step.best == a) if A > 1 else step.active
         ks = _distinct(step.nxt[a][chosen_a])
         for k in ks:
             mask = chosen_a & (step.nxt[a] == k) if len(ks) > 1 else chosen_a
@@ -506,9 +548,10 @@ def _distinct(x: NDArray[np.int64]) -> list[int]:
     """The distinct values of ``x``; cheap when they are all the same (the usual case)."""
     if x.size == 0:
         return []
-    lo, hi = int(x.min()), int(x.max())
-    if lo == hi:
-        return [lo]
+    first = int(x[0])
+    if (x == first).all():
+        return [first]
+    lo = int(x.min())
     # small non-negative ids (method indexes, -1 for "done"): counting beats sorting
     return [int(v) + lo for v in np.flatnonzero(np.bincount(x - lo))]
 
@@ -1145,7 +1188,7 @@ def execute_merged(problem: Problem, sequences: Sequence[Sequence[int]], *, limi
     free_order = _never_instant(problem, ms)
     mp = _merge_plan(problem, sequences, free_order)
     A, P = len(sequences), len(ms)
-    seqs = [np.array(list(seq) + [-1], dtype=np.int64) for seq in sequences]
+    seqs = _sequence_table(sequences)
     cur = _Carried(np.ones(1), np.zeros((A, 1), dtype=np.int64), np.zeros((A, 1)), np.zeros(1), np.zeros(1),
                    {name: np.zeros((P, 1), dtype=bool if name == "ran" else np.float64)
                     for name in ("ran", "start", "finish", "quality")}, {},

@@ -457,9 +457,7 @@ def _single_evaluation(problem: Problem, i: int, weight: float, max_points: int)
     start[i], finish[i], mq[i], runp[i] = m.est, ed, eq / weight if weight else 0.0, 1.0
     return Evaluation(
         plan=tuple(tuple([i]) if a == m.agent else () for a in range(len(problem.agent_names))),
-        quality=quality,
-        duration=duration,
-        cost=cost,
+        distributions=(quality, duration, cost),
         expected_quality=eq,
         expected_duration=ed,
         expected_cost=ec,

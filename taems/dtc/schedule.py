@@ -34,8 +34,9 @@ the larger final limits.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import cached_property, partial
 
 import numpy as np
 from numpy.typing import NDArray
@@ -77,12 +78,15 @@ Plan = tuple[tuple[int, ...], ...]
 
 @dataclass(frozen=True)
 class Evaluation:
-    """A plan's evaluation: Q/D/C distributions, expectations, per-method times."""
+    """A plan's evaluation: Q/D/C distributions, expectations, per-method times.
+
+    ``distributions`` is the (quality, duration, cost) triple, or a function that
+    builds it when first read (most evaluated orders are compared by their
+    expectations only and never need it)."""
 
     plan: Plan
-    quality: Distribution
-    duration: Distribution
-    cost: Distribution
+    distributions: tuple[Distribution, Distribution, Distribution] | Callable[
+        [], tuple[Distribution, Distribution, Distribution]]
     expected_quality: float
     expected_duration: float
     expected_cost: float
@@ -94,6 +98,23 @@ class Evaluation:
     exact: bool
     scenarios: int
 
+    @cached_property
+    def _qdc(self) -> tuple[Distribution, Distribution, Distribution]:
+        d = self.distributions
+        return d() if callable(d) else d
+
+    @property
+    def quality(self) -> Distribution:
+        return self._qdc[0]
+
+    @property
+    def duration(self) -> Distribution:
+        return self._qdc[1]
+
+    @property
+    def cost(self) -> Distribution:
+        return self._qdc[2]
+
     @property
     def key(self) -> tuple[float, float, float]:
         """Preference among orders of one alternative (smaller is better)."""
@@ -104,8 +125,21 @@ def plan_methods(plan: Plan) -> tuple[int, ...]:
     return tuple(sorted(k for seq in plan for k in seq))
 
 
-def _dist(values: NDArray[np.float64], weight: NDArray[np.float64], max_points: int) -> Distribution:
-    return Distribution(values, weight).compress(max_points)
+def _dists(out: engine.Outcome, max_points: int) -> tuple[Distribution, Distribution, Distribution]:
+    """The root's quality, the makespan and the cost of ``out`` as distributions of at
+    most ``max_points`` points (means kept)."""
+    return tuple(Distribution(x, out.weight).compress(max_points)  # type: ignore[return-value]
+                 for x in (out.quality, out.duration, out.cost))
+
+
+def _scenarios(problem: Problem, methods: tuple[int, ...], with_cost: bool) -> engine.Scenarios:
+    """:func:`taems.dtc.engine.enumerate_scenarios`, remembering the last method set
+    (the orders of one alternative are evaluated one after another)."""
+    key = (methods, with_cost)
+    last = problem.memo.get("last-scenarios")
+    if last is None or last[0] != key:
+        last = problem.memo["last-scenarios"] = (key, engine.enumerate_scenarios(problem, methods, with_cost=with_cost))
+    return last[1]
 
 
 def evaluate(
@@ -128,9 +162,9 @@ def evaluate(
         return cache[plan]
     ms = plan_methods(plan)
     if engine.joint_size(problem, ms, with_cost=True) <= enum_limit:
-        scen = engine.enumerate_scenarios(problem, ms, with_cost=True)
+        scen = _scenarios(problem, ms, True)
     elif engine.joint_size(problem, ms, with_cost=False) <= enum_limit:
-        scen = engine.enumerate_scenarios(problem, ms, with_cost=False)
+        scen = _scenarios(problem, ms, False)
     else:
         ev = _propagated(problem, plan, max_points, merge_limit)
         if cache is not None:
@@ -159,9 +193,7 @@ def evaluate(
     )
     ev = Evaluation(
         plan=plan,
-        quality=_dist(out.quality, w, max_points),
-        duration=_dist(out.duration, w, max_points),
-        cost=_dist(out.cost, w, max_points),
+        distributions=partial(_dists, out, max_points),
         expected_quality=eq,
         expected_duration=ed,
         expected_cost=ec,
@@ -196,7 +228,7 @@ def _propagated(problem: Problem, plan: Plan, max_points: int, merge_limit: int 
         float(d.probs[d.values <= ed + tol].sum()),
         float(c.probs[c.values <= ec + tol].sum()),
     )
-    return Evaluation(plan, q, d, c, eq, ed, ec, start, finish, mq, runp, certainty, bool(r["exact"]), 0)
+    return Evaluation(plan, (q, d, c), eq, ed, ec, start, finish, mq, runp, certainty, bool(r["exact"]), 0)
 
 
 # -- ordering ------------------------------------------------------------------------------

@@ -172,3 +172,30 @@ def test_simultaneous_events_keep_their_order_when_a_method_can_be_instant(monke
     monkeypatch.setattr(engine, "_never_instant", lambda problem, methods: True)
     wrong = engine.execute_merged(p, plan, limit=10**6)
     assert not np.isclose(wrong.mean(wrong.quality), 6.5)
+
+
+def test_independent_plans_run_as_the_event_loop_runs_them(monkeypatch):
+    """A plan with no NLE, ``after`` or infinite earliest start inside it skips the
+    event loop (each agent's methods run one after another): the outcome is the
+    loop's, bit for bit, windows and deadlines included."""
+    checked = 0
+    for seed in range(60):
+        rng = np.random.default_rng(seed)
+        s = random_structure(rng, int(rng.integers(3, 10)), n_agents=int(rng.integers(1, 4)),
+                             windows=seed % 2 == 0, nle_rate=0.0 if seed % 3 else 0.35)
+        top = _top_plan(s)
+        if top is None:
+            continue
+        p, plan, ms = top
+        # every order of each agent's methods, reversed too, so that waiting and missed deadlines occur
+        for order in (plan, tuple(tuple(reversed(seq)) for seq in plan)):
+            independent = engine._independent(p, set(ms))
+            scen = engine.sample_scenarios(p, ms, rng=np.random.default_rng(seed), runs=25)
+            fast = engine.execute_vectorised(p, order, scen)
+            with monkeypatch.context() as m:
+                m.setattr(engine, "_independent", lambda problem, plan: False)
+                loop = engine.execute_vectorised(p, order, scen)
+            for name in ("quality", "duration", "cost", "start", "finish", "method_quality", "ran"):
+                assert np.array_equal(getattr(fast, name), getattr(loop, name), equal_nan=True), (seed, name)
+            checked += independent
+    assert checked >= 40  # most plans here take the fast path
