@@ -202,9 +202,11 @@ def estimate(problem: Problem, methods: set[int]) -> tuple[float, NDArray[np.flo
         runs.setdefault(problem.methods[k].agent, []).append(k)
     finish = np.zeros(A)
     boosted = dict(qm)
+    ms = problem.methods
     for a, ks in runs.items():
-        best = max((_serial(problem, ks, qm, factors, ready) for ready in (False, True)),
-                   key=lambda r: (r[0], -r[1]))
+        # with every method ready at 0 both runs take the same order
+        kinds = (False, True) if any(ms[k].est > 0 for k in ks) else (False,)
+        best = max((_serial(problem, ks, qm, factors, ready) for ready in kinds), key=lambda r: (r[0], -r[1]))
         _, finish[a], c, got = best
         cost += c
         boosted.update(got)
