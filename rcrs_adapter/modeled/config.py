@@ -93,6 +93,11 @@ class ModeledConfig:
     #: started), not the one nearest the PF: the FB digs the buried civilians
     #: nearest to it first.
     door_near_fire: bool = True
+    #: ``modeled.pf.civilian_revisit_cycles``: the ``civilian`` step also takes the
+    #: roads beside a known buried civilian's building the PF last stood on this many
+    #: cycles ago or more (0: only those not stood on since it learnt of the
+    #: civilian). An FB digs inside for 20-60 cycles, seen only through the door.
+    civilian_revisit_cycles: int = 30
 
     # --- every modeled agent ---------------------------------------------------------
     #: ``modeled.stuck_cycles``: a moving agent whose position has not changed for
@@ -198,6 +203,7 @@ _KEY_OF_FIELD = {
     "idle_order": "pf.idle_order",
     "follow_cycles": "pf.follow_cycles",
     "door_near_fire": "pf.door_near_fire",
+    "civilian_revisit_cycles": "pf.civilian_revisit_cycles",
     "stuck_cycles": "stuck_cycles",
     "give_up_after": "give_up_after",
     "give_up_cycles": "give_up_cycles",

@@ -294,10 +294,12 @@ class PoliceForce(ModeledAgent):
         candidates are the blockades near the civilian (quality x3)."""
         roads = set()
         areas = self.static_map.areas
+        revisit = self.config.civilian_revisit_cycles
         for area in self._trapped_civilian_areas():
             for n in areas[area].neighbours:
                 if areas[n].kind in ("road", "hydrant") and not self.unreachable(n):
-                    if self._stood_on.get(n, -1) < self._learnt.get(area, 0):
+                    stood = self._stood_on.get(n, -1)
+                    if stood < self._learnt.get(area, 0) or (revisit > 0 and self.time - stood >= revisit):
                         roads.add(n)
         return self.router.nearest(self.position, roads)
 

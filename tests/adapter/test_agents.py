@@ -217,6 +217,24 @@ def test_door_step_walks_to_debris_at_the_door_of_a_building_not_looked_into():
     assert pf.searched(10) and pf._door_target() is None
 
 
+def test_civilian_step_looks_again_at_a_buried_civilian_after_revisit_cycles():
+    """The road beside a known buried civilian's building is a ``civilian`` target
+    until the PF stands on it; with ``civilian_revisit_cycles`` it is one again that
+    many cycles later (an FB digs in there, seen only through the door)."""
+    civ = HumanView(900, "civilian", 10, 30000, 14000, 8000, 50, 30)  # buried in building 10 (door road 2)
+    targets = {}
+    for revisit in ("0", "30"):
+        pf = PoliceForce(100, _with(SMAP, **{"modeled.pf.civilian_revisit_cycles": revisit}), 0)
+        pf.act(obs(3, me(100, "police", 4, 70000, 4000), civ))
+        first = pf._civilian_target()
+        pf.act(obs(4, me(100, "police", 2, 30000, 3000)))  # stands at the door
+        pf.act(obs(20, me(100, "police", 4, 70000, 4000)))
+        soon = pf._civilian_target()
+        pf.act(obs(34, me(100, "police", 4, 70000, 4000)))
+        targets[revisit] = (first, soon, pf._civilian_target())
+    assert targets == {"0": (2, None, None), "30": (2, None, 2)}
+
+
 def test_door_near_fire_takes_the_door_nearest_the_fire_brigade():
     from tests.adapter._maps import two_door_map
 

@@ -49,6 +49,17 @@ def test_rows_do_not_depend_on_the_worker_count(tmp_path):
     assert rows(tmp_path / "serial") == rows(tmp_path / "pool")
 
 
+def test_first_three_robustness_milestones_come_earlier_over_60_replicates(tmp_path):
+    """The issue's robustness claim, on the mean over 60 replicates (docs/experiments.md:
+    83 vs 185, 48 vs 63, 43 vs 54; the intervals of the FB and AT contacts still touch)."""
+    with executor(workers=2) as ex:
+        summary = run_experiment("robustness", seeds=60, out=tmp_path, executor=ex)
+    for milestone in ("first_civilian", "first_fire_brigade", "first_ambulance"):
+        modeled, default = summary["agents"]["modeled"][milestone], summary["agents"]["default"][milestone]
+        assert modeled["never_reached"] == 0, milestone
+        assert modeled["mean"] < default["mean"], milestone
+
+
 def test_robustness_runs_full_horizon(tmp_path):
     summary = run_experiment("robustness", seeds=3, out=tmp_path)
     for agents in ("default", "modeled"):
