@@ -125,11 +125,12 @@ def plan_methods(plan: Plan) -> tuple[int, ...]:
     return tuple(sorted(k for seq in plan for k in seq))
 
 
-def _dists(out: engine.Outcome, max_points: int) -> tuple[Distribution, Distribution, Distribution]:
-    """The root's quality, the makespan and the cost of ``out`` as distributions of at
-    most ``max_points`` points (means kept)."""
-    return tuple(Distribution(x, out.weight).compress(max_points)  # type: ignore[return-value]
-                 for x in (out.quality, out.duration, out.cost))
+def _dists(quality: NDArray[np.float64], duration: NDArray[np.float64], cost: NDArray[np.float64],
+           weight: NDArray[np.float64], max_points: int) -> tuple[Distribution, Distribution, Distribution]:
+    """The root's quality, the makespan and the cost per scenario as distributions of
+    at most ``max_points`` points (means kept)."""
+    return tuple(Distribution(x, weight).compress(max_points)  # type: ignore[return-value]
+                 for x in (quality, duration, cost))
 
 
 def _scenarios(problem: Problem, methods: tuple[int, ...], with_cost: bool) -> engine.Scenarios:
@@ -193,7 +194,8 @@ def evaluate(
     )
     ev = Evaluation(
         plan=plan,
-        distributions=partial(_dists, out, max_points),
+        # only the per-scenario rows the distributions need are kept, not the whole outcome
+        distributions=partial(_dists, out.quality, out.duration, out.cost, w, max_points),
         expected_quality=eq,
         expected_duration=ed,
         expected_cost=ec,
