@@ -47,16 +47,11 @@ from taems.dtc.problem import compile_problem  # noqa: E402
 from taems.dtc.reference import fixed_goodness, normalisers_of, optimum  # noqa: E402
 from taems.dtc.schedule import order  # noqa: E402
 from taems.errors import NoFeasibleSchedule  # noqa: E402
-from tests.dtc.gen import benchmark_structure  # noqa: E402
+from tests.dtc.gen import benchmark_structure, deterministic_structure  # noqa: E402
 
 UNBOUNDED_LIMIT = 2000
 #: Sampled scenarios the family's proposer also solves (besides means and largest durations).
 SAMPLES = 8
-
-
-def deterministic_structure(seed: int, n_methods: int = 30):
-    """``benchmark_structure`` with point outcomes (``points=1``)."""
-    return benchmark_structure(np.random.default_rng(30_000 + seed), n_methods, points=1)
 
 
 def family_structure(seed: int, n_methods: int = 30):

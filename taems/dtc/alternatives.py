@@ -166,19 +166,7 @@ def estimate(problem: Problem, methods: set[int]) -> tuple[float, NDArray[np.flo
     memo: dict[int, float] = {}
 
     def visit(n: int) -> float:
-        if n in memo:
-            return memo[n]
-        if problem.is_method[n]:
-            v = qm.get(problem.method_of_node[n], 0.0)
-        elif not keep_mask & under_mask[n]:
-            v = 0.0
-        else:
-            kids = problem.children[n]
-            vals = [w * visit(c) for c, w in zip(kids, problem.child_weights[n])]
-            ran = [bool(under_mask[c] & keep_mask) for c in kids]
-            v = qafs.accumulate_numbers(problem.qaf[n], vals, executed=ran) if kids else 0.0
-        memo[n] = v
-        return v
+        return _quality_up(problem, n, keep_mask, qm, memo)
 
     factors: dict[int, tuple[float, float, float]] = {}
     for k in keep:
@@ -246,10 +234,30 @@ def _serial(problem: Problem, ks: list[int], qm: dict[int, float], factors: dict
     return total, t, cost, got
 
 
+def _quality_up(problem: Problem, n: int, mask: int, qm: dict[int, float], memo: dict[int, float]) -> float:
+    """Node ``n``'s quality by the QAFs on expected values when the methods of
+    ``mask`` run, each with its quality in ``qm`` (absent: 0); every node visited is
+    memoised in ``memo`` (those with no method of ``mask`` below them are 0 and not
+    descended into)."""
+    got = memo.get(n)
+    if got is not None:
+        return got
+    under = problem.under_mask
+    if problem.is_method[n]:
+        v = qm.get(problem.method_of_node[n], 0.0)
+    elif not mask & under[n]:
+        v = 0.0
+    else:
+        kids = problem.children[n]
+        vals = [w * _quality_up(problem, c, mask, qm, memo) for c, w in zip(kids, problem.child_weights[n])]
+        v = qafs.accumulate_numbers(problem.qaf[n], vals, executed=[bool(under[c] & mask) for c in kids]) if kids else 0.0
+    memo[n] = v
+    return v
+
+
 def _memo(problem: Problem) -> dict:
-    """Per-problem memo of the estimates (kept beside ``functools.cached_property``'s
-    entries in the frozen problem's ``__dict__``, so it lives as long as the problem)."""
-    return problem.__dict__.setdefault("_estimate_memo", {})
+    """The estimates' part of the problem's memo (it lives as long as the problem)."""
+    return problem.memo.setdefault("estimates", {})
 
 
 def _base_quality(problem: Problem) -> tuple[float, ...]:
@@ -350,23 +358,10 @@ class _Context:
         self.mask = mask
         self.under_mask = problem.under_mask
         self.parent = problem.parent
-        ctx = set(members(mask))
         base = _base_quality(problem)
+        #: the context's quality at every node with one of its methods below
         self.quality: dict[int, float] = {}
-
-        def visit(n: int) -> float:
-            if problem.is_method[n]:
-                k = problem.method_of_node[n]
-                v = base[k] if k in ctx else 0.0
-            else:
-                kids = problem.children[n]
-                vals = [w * visit(c) for c, w in zip(kids, problem.child_weights[n])]
-                ran = [bool(self.under_mask[c] & mask) for c in kids]
-                v = float(qafs.accumulate(problem.qaf[n], vals, executed=ran)) if kids and any(ran) else 0.0
-            self.quality[n] = v
-            return v
-
-        visit(problem.root_index)
+        _quality_up(problem, problem.root_index, mask, {k: base[k] for k in members(mask)}, self.quality)
         self._memo: dict[tuple[int, int], tuple] = {}
 
     def _profile(self, mask: int) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]:

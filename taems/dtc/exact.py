@@ -23,8 +23,7 @@ from typing import Any
 from taems.dtc.criteria import resolve_criteria
 from taems.dtc.pipeline import rate_schedules
 from taems.dtc.problem import Problem, compile_problem
-from taems.dtc.schedule import (FINAL_ENUM_LIMIT, Evaluation, all_orders, evaluate, order, plan_methods, prepare,
-                                reorder_after, settle)
+from taems.dtc.schedule import FINAL_ENUM_LIMIT, Evaluation, all_orders, evaluate, order, prepare, reordered, settle
 from taems.dtc.types import Schedule
 from taems.errors import NoFeasibleSchedule
 from taems.model import qaf as qafs
@@ -85,12 +84,10 @@ def _best_order(problem: Problem, methods: tuple[int, ...], enum_limit: int, cac
     evals = [evaluate(problem, plan, enum_limit=enum_limit, cache=cache) for plan in _orders(problem, methods)]
     best = min(evals, key=lambda e: e.key)
     # the scheduler's last steps: methods that never run dropped, the checks' repair
-    best, dropped = settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
-    if reorder and reorder_after(problem, prep, best, dropped):
-        again, more = _best_order(problem, plan_methods(best.plan), enum_limit, cache, reorder=False)
-        if again.key < best.key:
-            return again, tuple(sorted(set(dropped) | set(more)))
-    return best, dropped
+    settled = settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
+    if not reorder:
+        return settled
+    return reordered(problem, prep, *settled, again=lambda kept: _best_order(problem, kept, enum_limit, cache, False))
 
 
 def count_plans(problem: Problem) -> int:

@@ -46,7 +46,7 @@ from taems.dtc.problem import Problem
 from taems.dtc.propagate import propagate
 from taems.model.distribution import DEFAULT_MAX_POINTS, Distribution
 
-__all__ = ["Evaluation", "evaluate", "order", "refine", "all_orders", "ENUM_LIMIT", "FINAL_ENUM_LIMIT", "plan_methods", "prepare", "settle", "may_earn", "earliest_quality"]
+__all__ = ["Evaluation", "evaluate", "order", "refine", "all_orders", "ENUM_LIMIT", "FINAL_ENUM_LIMIT", "plan_methods", "prepare", "settle", "reordered", "may_earn", "earliest_quality"]
 
 #: Largest joint outcome space evaluated by full enumeration while searching orders.
 ENUM_LIMIT = 4096
@@ -764,24 +764,31 @@ def order(
 
         _local_search(problem, prep, best.plan, exact_key, budget=n_exact - len(plans))
         best = min(evals, key=lambda e: e.key)
-    ev, dropped = settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
-    kept = plan_methods(ev.plan)
-    if reorder and search and reorder_after(problem, prep, ev, dropped):
-        again, more = order(problem, kept, search=search, max_swaps=max_swaps, exhaustive_orders=exhaustive_orders,
-                            search_size=search_size, enum_limit=enum_limit, cache=cache, effort=effort,
-                            reorder=False)
-        if again.key < ev.key:
-            return again, tuple(sorted(set(dropped) | set(more)))
-    return ev, dropped
+    settled = settle(problem, prep, best, evals, enum_limit=enum_limit, cache=cache)
+    if not (reorder and search):
+        return settled
+    return reordered(problem, prep, *settled, again=lambda kept: order(
+        problem, kept, search=search, max_swaps=max_swaps, exhaustive_orders=exhaustive_orders,
+        search_size=search_size, enum_limit=enum_limit, cache=cache, effort=effort, reorder=False))
 
 
-def reorder_after(problem: Problem, prep: _Prepared, ev: Evaluation, dropped: Sequence[int]) -> bool:
-    """Whether the methods left in ``ev``'s plan are worth ordering afresh: the order
-    was found with methods that settling then dropped beside methods of their agents
-    (they may have held a better order of the others back)."""
+def reordered(
+    problem: Problem, prep: _Prepared, ev: Evaluation, dropped: tuple[int, ...],
+    again: Callable[[tuple[int, ...]], tuple[Evaluation, tuple[int, ...]]],
+) -> tuple[Evaluation, tuple[int, ...]]:
+    """``(ev, dropped)``, a settled plan of ``prep``'s methods, or what ``again``
+    (ordering, then settling) makes of the methods left in it when that is better.
+    Only tried when settling dropped a method beside kept ones of its agent: the
+    order was found with it there, and it may have held a better order of the others
+    back. Shared by :func:`order` and the exact reference."""
     kept = plan_methods(ev.plan)
     busy = {problem.methods[k].agent for k in kept}
-    return len(kept) > 1 and any(problem.methods[k].agent in busy for k in set(dropped) - set(prep.dropped))
+    if len(kept) < 2 or not any(problem.methods[k].agent in busy for k in set(dropped) - set(prep.dropped)):
+        return ev, dropped
+    better, more = again(kept)
+    if better.key < ev.key:
+        return better, tuple(sorted(set(dropped) | set(more)))
+    return ev, dropped
 
 
 def settle(

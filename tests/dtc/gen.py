@@ -155,3 +155,9 @@ def benchmark_structure(rng: np.random.Generator, n_methods: int, *, n_agents: i
         rng, n_methods, n_agents=n_agents, windows=True, nle_rate=0.25, points=points, outcomes=1,
         qafs=("q_min", "q_max", "q_sum", "q_exactly_one"),
     )
+
+
+def deterministic_structure(seed: int, n_methods: int = 30) -> TaskStructure:
+    """Seed ``seed`` of the deterministic benchmark family (``benchmark_structure`` with
+    point outcomes), as ``benchmarks/dtc_reference.py --only det`` draws it."""
+    return benchmark_structure(np.random.default_rng(30_000 + seed), n_methods, points=1)

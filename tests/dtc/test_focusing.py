@@ -7,7 +7,6 @@ here against the optimum, the full set in benchmarks/dtc_reference.py.
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from taems.dtc import schedule
@@ -17,12 +16,7 @@ from taems.dtc.problem import compile_problem
 from taems.dtc.schedule import order
 from taems.errors import NoFeasibleSchedule
 from taems.model import Method, Outcome, Task, TaskStructure
-from tests.dtc.gen import benchmark_structure
-
-
-def deterministic_structure(seed: int):
-    """benchmarks/dtc_reference.py's deterministic variant of the benchmark family."""
-    return benchmark_structure(np.random.default_rng(30_000 + seed), 30, points=1)
+from tests.dtc.gen import deterministic_structure
 
 
 def method(label: str, agent: str, q: float, d: float, c: float = 0.0, est: float | None = None,
